@@ -1,0 +1,153 @@
+"""The world model every part of the simulator reads.
+
+Frame: world x/y horizontal in metres, z up, floor at z = 0 (CyberSim's frame). Headings are radians,
+counter-clockwise from world +x, and give the direction of the robot's *forward* axis (body +y in
+CyberSim's body frame).
+
+A world is a floor inside an arena rectangle, static **solids** (vertical prisms standing on the
+floor: walls, blocks — what an STL scene holds), and oriented **boxes** (CyberSim ``3D_Physics_Box``
+objects). A box with ``role: ramp`` is a tilted board whose top face can be driven on; a box with
+``role: block`` is an obstacle (lying on the floor, or on a ramp).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Solid:
+    """A vertical prism from the floor up to ``height``: a wall or a block of the static scene.
+
+    :param footprint: simple polygon, counter-clockwise, world metres.
+    """
+
+    name: str
+    footprint: tuple[tuple[float, float], ...]
+    height: float
+
+
+@dataclass(frozen=True)
+class Box:
+    """An oriented box: centre ``position``, rotation of ``angle`` radians about unit ``axis``, edge
+    lengths ``size`` along its local x, y, z axes (CyberSim's ``Length X/Y/Z``)."""
+
+    name: str
+    position: tuple[float, float, float]
+    axis: tuple[float, float, float]
+    angle: float
+    size: tuple[float, float, float]
+    role: Literal["ramp", "block"] = "block"
+
+    def rotation(self) -> np.ndarray:
+        """3×3 rotation matrix (Rodrigues) from box-local to world."""
+        ax = np.asarray(self.axis, dtype=float)
+        norm = float(np.linalg.norm(ax))
+        if norm == 0.0 or self.angle == 0.0:
+            return np.eye(3)
+        kx, ky, kz = ax / norm
+        k = np.array([[0.0, -kz, ky], [kz, 0.0, -kx], [-ky, kx, 0.0]])
+        return np.eye(3) + math.sin(self.angle) * k + (1.0 - math.cos(self.angle)) * (k @ k)
+
+    def corners(self) -> np.ndarray:
+        """The 8 corners in world coordinates, shape (8, 3)."""
+        half = np.asarray(self.size, dtype=float) / 2.0
+        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+        return (signs * half) @ self.rotation().T + np.asarray(self.position, dtype=float)
+
+    def top_face(self) -> RampFace:
+        """The face whose outward normal points most upward, as a plane patch."""
+        rot = self.rotation()
+        half = np.asarray(self.size, dtype=float) / 2.0
+        # the local axis whose world image has the largest |z| is the face normal
+        k = int(np.argmax(np.abs(rot[2, :])))
+        sign = 1.0 if rot[2, k] > 0 else -1.0
+        normal = sign * rot[:, k]
+        centre = np.asarray(self.position, dtype=float) + normal * half[k]
+        i, j = [a for a in range(3) if a != k]
+        a_dir, b_dir = rot[:, i], rot[:, j]
+        # e_u: the in-face axis pointing most uphill; e_v completes a right-handed (e_u, e_v, normal)
+        up_a, up_b = a_dir[2], b_dir[2]
+        if abs(up_a) >= abs(up_b):
+            e_u, length, e_v_raw, width = a_dir * (1.0 if up_a >= 0 else -1.0), 2 * half[i], b_dir, 2 * half[j]
+        else:
+            e_u, length, e_v_raw, width = b_dir * (1.0 if up_b >= 0 else -1.0), 2 * half[j], a_dir, 2 * half[i]
+        e_v = np.cross(normal, e_u)
+        e_v /= np.linalg.norm(e_v)
+        del e_v_raw
+        origin = centre - e_u * (length / 2.0) - e_v * (width / 2.0)
+        return RampFace(
+            name=self.name,
+            origin=tuple(float(c) for c in origin),
+            e_u=tuple(float(c) for c in e_u),
+            e_v=tuple(float(c) for c in e_v),
+            normal=tuple(float(c) for c in normal),
+            length=float(length),
+            width=float(width),
+        )
+
+
+@dataclass(frozen=True)
+class RampFace:
+    """The drivable top face of a ramp board: the rectangle ``origin + u·e_u + v·e_v`` for
+    ``0 ≤ u ≤ length``, ``0 ≤ v ≤ width``. ``e_u`` points up the slope; the edge ``u = 0`` is the low
+    end (where the board meets the floor), ``u = length`` the top edge (a drop)."""
+
+    name: str
+    origin: tuple[float, float, float]
+    e_u: tuple[float, float, float]
+    e_v: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    length: float
+    width: float
+
+    @property
+    def tilt(self) -> float:
+        """Slope angle in radians (angle between the face normal and world z)."""
+        return math.acos(max(-1.0, min(1.0, self.normal[2])))
+
+    def point(self, u: float, v: float) -> np.ndarray:
+        """World point of face coordinates (u, v)."""
+        return np.asarray(self.origin) + u * np.asarray(self.e_u) + v * np.asarray(self.e_v)
+
+    def corners(self) -> np.ndarray:
+        """World corners (4, 3): low-left, low-right, top-right, top-left (u, v order)."""
+        return np.array([self.point(0, 0), self.point(0, self.width), self.point(self.length, self.width),
+                         self.point(self.length, 0)])
+
+    @property
+    def top_height(self) -> float:
+        """Height of the top edge above the floor, metres."""
+        return float(self.point(self.length, 0)[2])
+
+
+@dataclass(frozen=True)
+class StartPose:
+    """Robot start: centre (x, y) on the floor and heading (radians, CCW from world +x)."""
+
+    x: float
+    y: float
+    heading: float
+
+
+@dataclass(frozen=True)
+class World:
+    """A complete world. ``arena`` is (xmin, ymin, xmax, ymax) of the floor, metres."""
+
+    name: str
+    arena: tuple[float, float, float, float]
+    start: StartPose
+    solids: tuple[Solid, ...] = ()
+    boxes: tuple[Box, ...] = ()
+    source: str | None = None
+    notes: tuple[str, ...] = field(default=())
+
+    def ramps(self) -> tuple[RampFace, ...]:
+        return tuple(b.top_face() for b in self.boxes if b.role == "ramp")
+
+    def blocks(self) -> tuple[Box, ...]:
+        return tuple(b for b in self.boxes if b.role == "block")
