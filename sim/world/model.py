@@ -124,6 +124,20 @@ class RampFace:
         """Height of the top edge above the floor, metres."""
         return float(self.point(self.length, 0)[2])
 
+    def floor_u(self, v: float | None = None) -> float:
+        """Face coordinate ``u`` where the line ``v`` (default: the centre line) of the face meets the
+        floor (z = 0), clipped to ``[0, length]``: the CyberSim board's low end sinks into the floor, so
+        the drivable ramp starts here. 0 when the low end is above the floor."""
+        v = self.width / 2.0 if v is None else v
+        z0 = self.origin[2] + v * self.e_v[2]
+        if self.e_u[2] <= 0.0:
+            return 0.0
+        return float(min(self.length, max(0.0, -z0 / self.e_u[2])))
+
+    def foot(self) -> np.ndarray:
+        """World point (3,) where the centre line of the face meets the floor: the foot of the ramp."""
+        return self.point(self.floor_u(), self.width / 2.0)
+
 
 @dataclass(frozen=True)
 class StartPose:

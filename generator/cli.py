@@ -1,0 +1,135 @@
+"""Generator subcommands: ``generate`` (YAML → C folder), ``build`` (C folder → shared library / DLL) and
+``equivalence`` (sismic vs C, back to back, SPEC §7)."""
+
+from __future__ import annotations
+
+import shutil
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from hillclimb.errors import BuildError, GenerationError, SimulationError
+
+#: the lab's headers a --lab-headers folder must hold (SPEC §4)
+LAB_HEADERS = ("irobotNavigationStatechart.h", "irobotSensorTypes.h", "irobotTypes.h")
+
+
+class Target(StrEnum):
+    linux = "linux"
+    windows = "windows"
+
+
+class Compiler(StrEnum):
+    gcc = "gcc"
+    clang = "clang"
+
+
+def check_lab_headers(folder: Path) -> list[Path]:
+    """The lab headers in ``folder``.
+
+    :raises BuildError: the folder or one of :data:`LAB_HEADERS` is missing.
+    """
+    if not folder.is_dir():
+        raise BuildError("expected a folder with the lab's irobot*.h headers", file=folder,
+                         field="--lab-headers")
+    missing = [name for name in LAB_HEADERS if not (folder / name).is_file()]
+    if missing:
+        raise BuildError(f"missing lab header(s) {', '.join(missing)}", file=folder, field="--lab-headers")
+    return [folder / name for name in LAB_HEADERS]
+
+
+ParamOption = Annotated[list[str] | None, typer.Option(
+    "--param", "-p", metavar="NAME=VALUE", help="Override a chart parameter (repeatable).")]
+LabHeaders = Annotated[Path | None, typer.Option("--lab-headers", help="The lab's own irobot*.h are here.")]
+
+
+def generate_command(
+    chart: Annotated[Path, typer.Argument(help="Statechart YAML (e.g. statecharts/charts/controller.yaml).")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Folder to write the C controller into.")],
+    param: ParamOption = None,
+    lab_headers: LabHeaders = None,
+) -> None:
+    """Generate the portable C controller (CyberSim libstatechart interface, SPEC §4) from a chart."""
+    from sim.cli import parse_params
+
+    params = parse_params(param)
+    if not chart.is_file():
+        raise GenerationError("no such chart file", file=chart, field="CHART")
+    headers = check_lab_headers(lab_headers) if lab_headers is not None else []
+    if out.exists() and not out.is_dir():
+        raise GenerationError("output exists and is not a folder", file=out, field="--out")
+    try:
+        from generator.generate import generate
+    except ModuleNotFoundError as exc:
+        raise GenerationError(f"the C generator core is not available ({exc})", field="generate") from None
+    written = generate(chart, out, params=params)
+    for header in headers:  # the lab's own headers replace the bundled copies (same declarations)
+        (out / "lab").mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(header, out / "lab" / header.name)
+    typer.echo(f"wrote {len(written)} files to {out}")
+    typer.echo(f"build it with: hillclimb build {out}   (or: make -C {out} linux|windows)")
+
+
+def build_command(
+    folder: Annotated[Path, typer.Argument(help="Folder written by 'hillclimb generate'.")],
+    target: Annotated[Target, typer.Option("--target", help="linux .so / windows DLL.")] = Target.linux,
+    cc: Annotated[Compiler, typer.Option("--cc", help="Compiler for the linux target.")] = Compiler.gcc,
+    lab_headers: LabHeaders = None,
+) -> None:
+    """Compile a generated controller with -std=c99 -Wall -Wextra -Werror -pedantic; check its exports."""
+    from generator.build import LIBRARY_NAMES, build, exported_symbols
+
+    if not folder.is_dir():
+        raise BuildError("expected a folder written by 'hillclimb generate'", file=folder, field="DIR")
+    if target is Target.windows and cc is Compiler.clang:
+        raise BuildError("the Windows DLL is built with x86_64-w64-mingw32-gcc; drop --cc clang",
+                         field="--cc")
+    if lab_headers is not None:
+        check_lab_headers(lab_headers)
+    library = build(folder, target=target.value, cc=cc.value, lab_include=lab_headers)
+    copy = folder / LIBRARY_NAMES[target.value]
+    shutil.copyfile(library, copy)
+    exports = sorted(exported_symbols(copy, target=target.value))
+    typer.echo(f"built {copy} ({copy.stat().st_size} bytes, {len(exports)} exported functions)")
+
+
+def equivalence_command(
+    worlds: Annotated[str, typer.Option("--worlds", help="Worlds, comma-separated.")] = "nhc1,nhc3",
+    generated: Annotated[int, typer.Option("--generated", min=0, help="Generated worlds, seeds 1..N.")] = 20,
+    faults: Annotated[str, typer.Option("--faults", help="Comma-separated fault profiles.")] = "clean,thesis",
+    max_time: Annotated[float, typer.Option("--max-time", min=0.1, help="Cap per mission, s.")] = 600.0,
+    seed: Annotated[int, typer.Option("--seed", help="Mission seed (faults).")] = 1,
+    chart: Annotated[Path | None, typer.Option("--chart", help="Statechart YAML (default: thesis).")] = None,
+    param: ParamOption = None,
+) -> None:
+    """Run sismic and C back to back on the same inputs; print a summary or the first divergence."""
+    from generator.equivalence import EquivalenceCase, run_cases
+    from sim.cli import parse_params
+
+    profiles = [f.strip() for f in faults.split(",") if f.strip()]
+    for name in profiles:
+        if name not in ("clean", "thesis"):
+            raise SimulationError(f"unknown fault profile {name!r}; expected clean or thesis",
+                                  field="--faults")
+    names = [w.strip() for w in worlds.split(",") if w.strip()]
+    if not names and generated == 0:
+        raise SimulationError("no worlds: give --worlds or --generated", field="--worlds")
+    cases = [EquivalenceCase(world=w, faults=f, seed=seed) for w in names for f in profiles]
+    cases += [EquivalenceCase(world=f"generated:{g}", faults=f, seed=seed)
+              for g in range(1, generated + 1) for f in profiles]
+    reports = run_cases(cases, chart=chart, params=parse_params(param), max_time=max_time,
+                        progress=lambda r: typer.echo(r.summary()))
+    bad = [r for r in reports if not r.equivalent]
+    ticks = sum(r.ticks for r in reports)
+    typer.echo(f"{len(reports) - len(bad)}/{len(reports)} missions identical ({ticks} ticks compared)")
+    if bad:
+        typer.echo(bad[0].divergence_text())
+        raise typer.Exit(1)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("generate")(generate_command)
+    app.command("build")(build_command)
+    app.command("equivalence")(equivalence_command)

@@ -1,0 +1,20 @@
+# Thesis Table 4.2 (cell size), rerun with 100 seeded runs per setting instead of two (SPEC §6).
+# The other two parameters stay at the thesis defaults (20°, 350 mm, 40 mm/s; thesis chapter 4).
+name: thesis-4.2
+description: "Thesis Table 4.2: cell size in Navigation and Hill Climb 1 and 3"
+controller:
+  kind: sismic
+base:
+  N_DIRECTIONS: 18
+  DRIVE_SPEED: 40
+grid:
+  CELL_SIZE: [100, 250, 350, 500, 750]
+worlds: [nhc1, nhc3]
+seeds: 100
+# CyberSim's sensor quirks the thesis met (4.4); a small start jitter makes the runs differ.
+faults: thesis
+start_jitter:
+  position_sd: 0.02     # m
+  heading_sd_deg: 2.0
+max_time: 7200          # s
+batch: 10

@@ -1,0 +1,248 @@
+"""Simulator subcommands: ``run``, ``show``, ``import-cybersim``, ``worlds``, ``trace``."""
+
+from __future__ import annotations
+
+import json
+import sys
+from enum import Enum
+from pathlib import Path
+
+import typer
+
+from hillclimb.errors import ParameterError, SimulationError
+
+
+class ControllerKind(str, Enum):
+    sismic = "sismic"
+    c = "c"
+    bounce = "bounce"
+
+
+class FaultName(str, Enum):
+    clean = "clean"
+    thesis = "thesis"
+
+
+class Odometry(str, Enum):
+    thesis = "thesis"
+    lab = "lab"
+
+
+def parse_params(items: list[str] | None) -> dict[str, str]:
+    """``["NAME=VALUE", ...]`` → dict; the values are typed later against the chart's declarations."""
+    params: dict[str, str] = {}
+    for item in items or []:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip() or not value.strip():
+            raise ParameterError(f"expected NAME=VALUE, got {item!r}", field="--param")
+        params[name.strip()] = value.strip()
+    return params
+
+
+def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
+    if path.suffix.lower() not in allowed:
+        raise SimulationError(
+            f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option
+        )
+
+
+def run(
+    controller: ControllerKind = typer.Option(ControllerKind.sismic, "--controller", "-c",
+                                              help="Which controller drives the robot."),
+    world: str = typer.Option("nhc1", "--world", "-w", help="Built-in world name or world YAML file."),
+    seed: int = typer.Option(1, "--seed", "-s", help="Seed of the run (faults, jitter, bounce turns)."),
+    chart: Path | None = typer.Option(None, "--chart", help="Statechart YAML (default: the thesis controller)."),
+    param: list[str] = typer.Option([], "--param", "-p", metavar="NAME=VALUE",
+                                    help="Override a chart parameter, e.g. DRIVE_SPEED=80 (repeatable)."),
+    faults: FaultName = typer.Option(FaultName.clean, "--faults", help="Sensor fault profile."),
+    odometry: Odometry = typer.Option(Odometry.thesis, "--odometry",
+                                      help="netDistance/netAngle convention (SPEC §3)."),
+    max_time: float = typer.Option(3600.0, "--max-time", min=0.1, help="Time cap in simulated seconds."),
+    contracts: bool = typer.Option(False, "--contracts/--no-contracts", help="Check sismic contracts."),
+    trace: Path | None = typer.Option(None, "--trace", help="Write the trace of every tick here (.npz)."),
+    plot: Path | None = typer.Option(None, "--plot", help="Draw the trajectory over the world (.png/.svg)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the result as one JSON object."),
+) -> None:
+    """Run one mission and print its outcome, search time and mission time."""
+    from sim.config import SimConfig
+    from sim.controllers import create_controller
+    from sim.mission import run_missions
+    from sim.world.builtin import load_world
+
+    params = parse_params(param)
+    if plot is not None:
+        _check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
+    if trace is not None:
+        _check_output_suffix(trace, (".npz",), "--trace")
+    the_world = load_world(world)
+    ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
+    config = SimConfig(odometry=odometry.value)
+    record = trace is not None or plot is not None
+    results = _run_with_progress(run_missions, the_world, ctl, seed=seed, config=config, faults=faults.value,
+                                 max_time=max_time, record=record, quiet=as_json)
+    result = results[0]
+    if trace is not None and result.trace is not None:
+        trace.parent.mkdir(parents=True, exist_ok=True)
+        result.trace.save(trace)
+    if plot is not None and result.trace is not None:
+        from sim.world.picture import save_world_picture
+
+        plot.parent.mkdir(parents=True, exist_ok=True)
+        title = (f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
+                 f" after {result.mission_time:.0f} s")
+        save_world_picture(the_world, plot, trajectory=result.trace.xy(), title=title)
+    summary = {"world": the_world.name, "controller": controller.value, "seed": seed, "params": params,
+               "faults": faults.value, **result.to_dict()}
+    summary.pop("trace", None)
+    if as_json:
+        typer.echo(json.dumps(summary, sort_keys=True))
+        return
+    search = "—" if result.search_time is None else f"{result.search_time:.1f} s"
+    typer.echo(f"outcome: {result.outcome}")
+    typer.echo(f"search time: {search}   mission time: {result.mission_time:.1f} s")
+    typer.echo(f"collisions: {result.collisions}   distance driven: {result.distance:.2f} m")
+    if result.detail:
+        typer.echo(f"detail: {result.detail}")
+    if trace is not None:
+        typer.echo(f"trace: {trace}")
+    if plot is not None:
+        typer.echo(f"picture: {plot}")
+
+
+def _run_with_progress(run_missions, world, ctl, *, seed, config, faults, max_time, record, quiet):  # type: ignore[no-untyped-def]
+    """One mission with a progress bar over simulated time (hidden for --json or when not a terminal)."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    if quiet or not sys.stderr.isatty():
+        return run_missions(world, ctl, seeds=[seed], config=config, faults=faults, max_time=max_time,
+                            record=record)
+    with Progress(TextColumn("[bold]simulating"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} s"),
+                  TimeElapsedColumn(), transient=True) as bar:
+        task = bar.add_task("mission", total=max_time)
+        return run_missions(world, ctl, seeds=[seed], config=config, faults=faults, max_time=max_time,
+                            record=record, progress=lambda t: bar.update(task, completed=t))
+
+
+def show(
+    world: str = typer.Argument(..., help="Built-in world name or world YAML file."),
+    output: Path = typer.Option(..., "--output", "-o", help="Picture to write (.png, .svg or .pdf)."),
+) -> None:
+    """Draw a world from above: heights shaded, ramp slope direction, start pose."""
+    from sim.world.builtin import load_world
+    from sim.world.picture import save_world_picture
+
+    _check_output_suffix(output, (".png", ".svg", ".pdf"), "--output")
+    the_world = load_world(world)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    save_world_picture(the_world, output, title=the_world.name)
+    typer.echo(f"wrote {output}")
+
+
+def import_cybersim(
+    xml: Path = typer.Argument(..., help="CyberSim environment file (LabVIEW LVData XML)."),
+    output: Path = typer.Option(..., "--output", "-o", help="World YAML to write."),
+) -> None:
+    """Convert a CyberSim environment (XML plus the STL scene it names) into a world file."""
+    from sim.world.cybersim import import_cybersim as do_import
+    from sim.world.format import save_world
+
+    the_world, warnings = do_import(xml)
+    for warning in warnings:
+        typer.echo(f"warning: {warning}", err=True)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    save_world(the_world, output)
+    ramps = the_world.ramps()
+    typer.echo(f"wrote {output}: {len(the_world.solids)} solids, {len(the_world.boxes)} boxes, {len(ramps)} ramp(s)")
+
+
+worlds_app = typer.Typer(help="Built-in and generated worlds.", no_args_is_help=True)
+
+
+@worlds_app.command("list")
+def worlds_list() -> None:
+    """List the built-in worlds."""
+    from sim.world.builtin import builtin_world_names, load_world
+
+    for name in builtin_world_names():
+        w = load_world(name)
+        typer.echo(f"{name:18s} {w.arena[2] - w.arena[0]:.1f} × {w.arena[3] - w.arena[1]:.1f} m, "
+                   f"{len(w.solids)} solids, {len(w.boxes)} boxes, {len(w.ramps())} ramp(s)")
+
+
+@worlds_app.command("generate")
+def worlds_generate(
+    seed: int = typer.Option(..., "--seed", help="Seed: the same seed gives the same world."),
+    output: Path = typer.Option(..., "--output", "-o", help="World YAML to write."),
+    width: float = typer.Option(6.4, "--width", min=2.0, max=50.0, help="Room width (m)."),
+    depth: float = typer.Option(6.4, "--depth", min=2.0, max=50.0, help="Room depth (m)."),
+    blocks: int = typer.Option(4, "--blocks", min=0, max=40, help="Number of random blocks."),
+    box_on_ramp: bool | None = typer.Option(None, "--box-on-ramp/--no-box-on-ramp",
+                                            help="Force a box on the ramp on or off (default: random)."),
+    picture: Path | None = typer.Option(None, "--picture", help="Also draw the world (.png/.svg)."),
+) -> None:
+    """Generate a random solvable world (the start can reach the ramp's foot)."""
+    from sim.world.format import save_world
+    from sim.world.generate import generate_world
+
+    the_world = generate_world(seed=seed, room=(width, depth), n_blocks=blocks, box_on_ramp=box_on_ramp)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    save_world(the_world, output)
+    typer.echo(f"wrote {output}")
+    if picture is not None:
+        from sim.world.picture import save_world_picture
+
+        _check_output_suffix(picture, (".png", ".svg", ".pdf"), "--picture")
+        save_world_picture(the_world, picture, title=the_world.name)
+        typer.echo(f"wrote {picture}")
+
+
+trace_app = typer.Typer(help="Recorded traces: check properties, summarise.", no_args_is_help=True)
+
+
+@trace_app.command("check")
+def trace_check(
+    traces: list[Path] = typer.Argument(..., help="Trace files (.npz) from `hillclimb run --trace`."),
+    as_json: bool = typer.Option(False, "--json", help="Print violations as JSON."),
+) -> None:
+    """Check the thesis controller's trace properties; exit 1 when any is violated."""
+    from runtime.trace_properties import check_trace
+    from sim.trace import Trace
+
+    all_violations = []
+    for path in traces:
+        tr = Trace.load(path)
+        violations = check_trace(tr)
+        all_violations.extend((path, v) for v in violations)
+        if not as_json:
+            status = "ok" if not violations else f"{len(violations)} violation(s)"
+            typer.echo(f"{path}: {len(tr)} ticks, {status}")
+            for v in violations:
+                typer.echo(f"  {v}")
+    if as_json:
+        typer.echo(json.dumps([{"trace": str(p), **v.to_dict()} for p, v in all_violations], indent=1))
+    if all_violations:
+        raise typer.Exit(1)
+
+
+@trace_app.command("show")
+def trace_show(trace: Path = typer.Argument(..., help="Trace file (.npz).")) -> None:
+    """Summarise a trace: metadata, duration, states visited."""
+    from collections import Counter
+
+    from sim.trace import Trace
+
+    tr = Trace.load(trace)
+    for key, value in sorted(tr.meta.items()):
+        typer.echo(f"{key}: {value}")
+    typer.echo(f"ticks: {len(tr)}")
+    counts = Counter(tr.states)
+    for state, ticks in counts.most_common():
+        typer.echo(f"  {state:40s} {ticks:8d} ticks")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("run")(run)
+    app.command("show")(show)
+    app.command("import-cybersim")(import_cybersim)
+    app.add_typer(worlds_app, name="worlds")
+    app.add_typer(trace_app, name="trace")

@@ -1,0 +1,148 @@
+"""Simulator settings (:class:`SimConfig`), validated on construction.
+
+Every value has a default that reproduces the thesis's setting (control period 15 ms, thesis
+odometry). Bad values raise :class:`~hillclimb.errors.SimulationError` naming the field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hillclimb.errors import SimulationError
+
+ODOMETRY_MODES = ("thesis", "lab")
+# layout of the float64 settings vector the kernels read (see SimConfig.kernel_array)
+C_DT, C_SUB, C_VMAX, C_ACC, C_DECEL, C_MAXSTEP, C_CLIFF, C_WDROP, C_WTHR, C_ODO = range(10)
+C_BOTH, C_TOPZ, C_STUCKT, C_STUCKD, C_ENDFALSE, C_MAXTICKS = range(10, 16)
+C_SIZE = 16
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Physics, sensor and referee settings.
+
+    :param dt: control period, s (CyberSim calls the controller every 15 ms).
+    :param substeps: physics sub-steps per control period.
+    :param max_wheel_speed: wheel command limit, mm/s (SPEC §3: ±500).
+    :param wheel_accel: wheel acceleration limit, m/s² (1 m/s² keeps starts/stops at 0.0104 g², well
+        under the 0.02 hill threshold).
+    :param contact_decel_time: time over which a collision stops the robot's normal velocity, s; this
+        deceleration shows in the accelerometer (thesis 4.3: the 100 mm/s false hill).
+    :param max_step: highest step a wheel can climb (the ramp's low end), m.
+    :param body_clearance: ground clearance; ramp side edges higher than this block a floor robot, m.
+    :param cliff_depth: ground this far below a cliff sensor counts as a drop, m.
+    :param wheel_drop_depth: ground this far below a wheel's contact point drops the wheel, m.
+    :param wall_threshold: ``wallSignal`` above which the boolean ``wall`` is true.
+    :param wall_sensor_height: height of the wall IR ray above the robot's surface, m; a ramp is seen
+        from the floor where its surface is higher than this.
+    :param odometry: ``"thesis"`` (netDistance = sum of |distance|, netAngle wrapped to −180…180) or
+        ``"lab"`` (signed sums), SPEC §3.
+    :param play_presses: times (s) at which the play button is pressed.
+    :param advance_presses: times (s) at which the advance button is pressed.
+    :param press_ticks: how many control periods a press lasts.
+    :param bump_both_deg: half-angle of the frontal cone where both bumpers fire, degrees.
+    :param top_zone: the top counts as reached when the centre is this close to the top edge, m.
+    :param stuck_time: a run is ``stuck`` after this long without ``stuck_distance`` of net motion, s.
+    :param stuck_distance: see ``stuck_time``, m.
+    :param end_on_false_hill: end a run as soon as the outcome ``false_hill`` is certain.
+    """
+
+    dt: float = 0.015
+    substeps: int = 1
+    max_wheel_speed: float = 500.0
+    wheel_accel: float = 1.0
+    contact_decel_time: float = 0.03
+    max_step: float = 0.015
+    body_clearance: float = 0.015
+    cliff_depth: float = 0.02
+    wheel_drop_depth: float = 0.02
+    wall_threshold: float = 150.0
+    wall_sensor_height: float = 0.06
+    odometry: str = "thesis"
+    play_presses: tuple[float, ...] = (0.0,)
+    advance_presses: tuple[float, ...] = ()
+    press_ticks: int = 5
+    bump_both_deg: float = 20.0
+    top_zone: float = 0.2
+    stuck_time: float = 600.0
+    stuck_distance: float = 0.05
+    end_on_false_hill: bool = True
+    extra: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        positive = ("dt", "max_wheel_speed", "wheel_accel", "contact_decel_time", "stuck_time",
+                    "stuck_distance", "top_zone", "cliff_depth", "wheel_drop_depth")
+        non_negative = ("max_step", "body_clearance", "wall_threshold", "wall_sensor_height")
+        for name in positive + non_negative:
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise SimulationError(f"expected a finite number, got {value!r}", field=name)
+            if name in positive and value <= 0 or value < 0:
+                raise SimulationError(f"expected a {'positive' if name in positive else 'non-negative'} "
+                                      f"number, got {value!r}", field=name)
+        for name in ("substeps", "press_ticks"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise SimulationError(f"expected a positive integer, got {value!r}", field=name)
+        if self.odometry not in ODOMETRY_MODES:
+            raise SimulationError(f"expected one of {', '.join(ODOMETRY_MODES)}, got {self.odometry!r}",
+                                  field="odometry")
+        if self.max_wheel_speed > 500:
+            raise SimulationError("the Create's wheels run at most 500 mm/s", field="max_wheel_speed")
+        if not 0 < self.bump_both_deg < 90:
+            raise SimulationError("expected an angle between 0 and 90 degrees", field="bump_both_deg")
+        if self.wall_threshold > 4095:
+            raise SimulationError("wallSignal ranges 0…4095", field="wall_threshold")
+        for name in ("play_presses", "advance_presses"):
+            for t in getattr(self, name):
+                if isinstance(t, bool) or not isinstance(t, (int, float)) or not t >= 0:
+                    raise SimulationError(f"press times are seconds ≥ 0, got {t!r}", field=name)
+
+    def replace(self, **changes: Any) -> SimConfig:
+        """A copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def from_dict(cls, values: dict[str, Any]) -> SimConfig:
+        """Build from a mapping (e.g. a JSON/YAML section); unknown keys raise SimulationError."""
+        known = {f.name for f in dataclasses.fields(cls)} - {"extra"}
+        for key in values:
+            if key not in known:
+                raise SimulationError(f"unknown simulator setting (known: {', '.join(sorted(known))})",
+                                      field=str(key))
+        data = dict(values)
+        for key in ("play_presses", "advance_presses"):
+            if key in data:
+                data[key] = tuple(data[key])
+        return cls(**data)
+
+    def to_dict(self) -> dict[str, Any]:
+        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "extra"}
+        data["play_presses"] = list(self.play_presses)
+        data["advance_presses"] = list(self.advance_presses)
+        return data
+
+    def kernel_array(self, *, max_ticks: int) -> np.ndarray:
+        """The settings as the float64 vector of the kernels (indices ``C_*``)."""
+        out = np.zeros(C_SIZE)
+        out[[C_DT, C_SUB, C_VMAX, C_ACC, C_DECEL, C_MAXSTEP, C_CLIFF, C_WDROP, C_WTHR]] = [
+            self.dt, self.substeps, self.max_wheel_speed, self.wheel_accel, self.contact_decel_time,
+            self.max_step, self.cliff_depth, self.wheel_drop_depth, self.wall_threshold]
+        out[C_ODO] = ODOMETRY_MODES.index(self.odometry)
+        out[C_BOTH] = math.radians(self.bump_both_deg)
+        out[[C_TOPZ, C_STUCKT, C_STUCKD]] = [self.top_zone, self.stuck_time, self.stuck_distance]
+        out[C_ENDFALSE] = float(self.end_on_false_hill)
+        out[C_MAXTICKS] = max_ticks
+        return out
+
+    def press_intervals(self) -> np.ndarray:
+        """``(P, 3)`` int64 rows ``(first tick, end tick exclusive, button)``; button 0 = play,
+        1 = advance."""
+        rows = [(int(round(t / self.dt)), int(round(t / self.dt)) + self.press_ticks, col)
+                for col, times in enumerate((self.play_presses, self.advance_presses)) for t in times]
+        return np.array(rows, dtype=np.int64).reshape(-1, 3)

@@ -1,0 +1,132 @@
+"""Body contacts against obstacle segments, and the wall IR ray cast (numba kernels).
+
+The body is a disc of radius 0.165 m in the plane of its surface. After each sub-step the disc is
+projected out of every ``COLLIDE`` segment along the contact normal (closest point to centre), which
+also removes the velocity component into the obstacle, so the robot slides along walls. A contact
+that was not there the step before counts as a **collision**; its approach speed ``v_n`` (normal
+component of the robot's velocity) is stopped over ``contact_decel_time`` seconds, which the
+accelerometer shows as ``v_n / contact_decel_time`` along the normal for that long (thesis 4.3: at
+100 mm/s drive speed, the 50 mm/s "Test for Hill" collision reads as tilt).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from sim.robot import BODY_RADIUS
+from sim.scene import ONE_SIDED
+
+#: distance within which a contact persists, m
+CONTACT_SLOP = 0.001
+#: a bumper is pressed only by a real contact (the body was pushed out to exactly its radius), so a
+#: bump always comes with the collision's deceleration (thesis 4.3)
+BUMP_SLOP = 1e-6
+
+
+@njit(cache=True)
+def closest(px: float, py: float, seg: np.ndarray) -> tuple[float, float, float]:
+    """Closest point (cx, cy) of segment row ``seg`` to (px, py), and the distance."""
+    ax, ay, dx, dy = seg[1], seg[2], seg[8], seg[9]
+    t = ((px - ax) * dx + (py - ay) * dy) * seg[10]
+    t = min(1.0, max(0.0, t))
+    cx, cy = ax + t * dx, ay + t * dy
+    return cx, cy, math.hypot(px - cx, py - cy)
+
+
+@njit(cache=True)
+def resolve(state_xy: np.ndarray, segs: np.ndarray, lo: int, hi: int, mx: float, my: float) -> tuple[
+        bool, float, float, float]:
+    """Push the disc at ``state_xy`` (2,) out of the segments ``lo:hi`` (all ``COLLIDE``); a second
+    pass when the first pushed (corners).
+
+    :param mx: the sub-step's motion vector (before resolution), to get the approach speed.
+    :returns: (in contact, approach distance along the deepest normal, normal x, normal y).
+    """
+    contact = False
+    best, nbx, nby = 0.0, 0.0, 0.0
+    reach = BODY_RADIUS + CONTACT_SLOP
+    for _ in range(2):
+        pushed = False
+        for k in range(lo, hi):
+            seg = segs[k]
+            px, py = state_xy[0], state_xy[1]
+            # cheap rejection by the segment's bounding box
+            if px + reach < seg[11] or px - reach > seg[12] or py + reach < seg[13] or py - reach > seg[14]:
+                continue
+            cx, cy, d = closest(px, py, seg)
+            if d < reach:
+                contact = True
+            if d < BODY_RADIUS:
+                if d > 1e-12:
+                    nx, ny = (px - cx) / d, (py - cy) / d
+                else:  # centre on the segment: push along the segment's left normal
+                    ln = math.hypot(seg[8], seg[9])
+                    nx, ny = -seg[9] / ln, seg[8] / ln
+                state_xy[0] = cx + nx * BODY_RADIUS
+                state_xy[1] = cy + ny * BODY_RADIUS
+                pushed = True
+                approach = -(mx * nx + my * ny)
+                if approach > best:
+                    best, nbx, nby = approach, nx, ny
+        if not pushed:
+            break
+    return contact, best, nbx, nby
+
+
+@njit(cache=True)
+def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: int, hi: int,
+             max_range: float) -> float:
+    """Distance along the unit ray (o, d) to the nearest segment of ``lo:hi`` (all ``IR``), or ``inf``."""
+    best = math.inf
+    for k in range(lo, hi):
+        seg = segs[k]
+        if seg[5] >= ONE_SIDED and dx * seg[6] + dy * seg[7] >= 0:
+            continue
+        ex, ey = seg[8], seg[9]
+        den = dx * ey - dy * ex
+        if abs(den) < 1e-12:
+            continue
+        wx, wy = seg[1] - ox, seg[2] - oy
+        t = (wx * ey - wy * ex) / den
+        if t < 0.0 or t >= best or t > max_range:
+            continue
+        s = (wx * dy - wy * dx) / den
+        if 0.0 <= s <= 1.0:
+            best = t
+    return best
+
+
+@njit(cache=True)
+def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: int, hi: int,
+               both_cone: float, behind_range: float) -> tuple[bool, bool, bool]:
+    """Bumpers from the contact directions (front half only; both within ``both_cone`` of straight
+    ahead), and whether an obstacle is within ``behind_range`` of the rear half (thesis 4.4).
+    Segments ``lo:hi`` are all ``COLLIDE``."""
+    left = False
+    right = False
+    behind = False
+    reach = BODY_RADIUS + max(BUMP_SLOP, behind_range)
+    for k in range(lo, hi):
+        seg = segs[k]
+        if px + reach < seg[11] or px - reach > seg[12] or py + reach < seg[13] or py - reach > seg[14]:
+            continue
+        cx, cy, d = closest(px, py, seg)
+        if d > reach:
+            continue
+        rx, ry = cx - px, cy - py
+        beta = math.atan2(-s * rx + c * ry, c * rx + s * ry)  # contact direction, CCW from forward
+        if abs(beta) > 0.5 * math.pi:
+            if d < BODY_RADIUS + behind_range:
+                behind = True
+        elif d < BODY_RADIUS + BUMP_SLOP:
+            if abs(beta) <= both_cone:
+                left = True
+                right = True
+            elif beta > 0:
+                left = True
+            else:
+                right = True
+    return left, right, behind

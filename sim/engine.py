@@ -1,0 +1,264 @@
+"""The batched simulator: ``n`` robots sharing one world, stepped in lockstep.
+
+One control period (:meth:`Simulator.step`) for every running robot, in one numba kernel: the
+referee reads the controller's phase, the wheels follow the commands (sub-steps, contacts, surface
+changes, see :mod:`sim.kinematics` / :mod:`sim.contacts`), then the sensors fill the next inputs
+record (:mod:`sim.sensors`) and the referee checks the motion (:mod:`sim.referee`). Robots are
+independent — a robot's results never depend on the batch it ran in.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numba import njit
+
+from hillclimb.errors import SimulationError
+from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, SimConfig
+from sim.contacts import resolve as resolve_contacts
+from sim.faults import FaultProfile, NoiseSource, resolve
+from sim.interface import INPUTS_DTYPE, empty_inputs
+from sim.kinematics import (
+    S_ACCF,
+    S_ANCT,
+    S_ANCX,
+    S_ANCY,
+    S_ANCZ,
+    S_CLIMBT,
+    S_COLL,
+    S_CONTACT,
+    S_DIST,
+    S_ENDT,
+    S_H,
+    S_IMPF,
+    S_IMPL,
+    S_IMPT,
+    S_NETD,
+    S_ODA,
+    S_ODD,
+    S_OMEGA,
+    S_OUT,
+    S_REPA,
+    S_REPD,
+    S_SIZE,
+    S_SURF,
+    S_TICK,
+    S_U,
+    S_V,
+    S_VL,
+    S_VLIN,
+    S_VR,
+    S_WH,
+    S_X,
+    S_Y,
+    S_Z,
+    change_surface,
+    frame,
+    wheel_travel,
+)
+from sim.referee import RUNNING, judge_motion, judge_phase
+from sim.robot import WHEEL_TRACK
+from sim.scene import R_LEN, Scene, compile_scene
+from sim.sensors import CLIFF_F, CLIFF_L, sense
+from sim.world.model import StartPose, World
+
+
+@njit(cache=True)
+def _held(presses: np.ndarray, tick: int, button: int) -> int:
+    for k in range(presses.shape[0]):
+        if presses[k, 2] == button and presses[k, 0] <= tick < presses[k, 1]:
+            return 1
+    return 0
+
+
+@njit(cache=True)
+def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray,
+                 cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
+                 presses: np.ndarray, tick: int) -> None:
+    """3-D pose, odometry report and sensors for the inputs of ``tick``."""
+    frame(st, ramps, pose)
+    st[S_X], st[S_Y], st[S_Z] = pose[0, 0], pose[0, 1], pose[0, 2]
+    st[S_WH] = math.atan2(pose[1, 1], pose[1, 0])
+    st[S_TICK] = tick
+    rep_d = math.floor(st[S_ODD] + 0.5)
+    rep_a = math.floor(st[S_ODA] + 0.5)
+    dd, da = rep_d - st[S_REPD], rep_a - st[S_REPA]
+    st[S_REPD], st[S_REPA] = rep_d, rep_a
+    st[S_NETD] += abs(dd)
+    rec[i]["distance"] = int(max(-32768.0, min(32767.0, dd)))
+    rec[i]["angle"] = int(max(-32768.0, min(32767.0, da)))
+    sense(st, pose, segs, bounds, ramps, cfg, faults, noise, rec, i, _held(presses, tick, 0),
+          _held(presses, tick, 1))
+
+
+@njit(cache=True)
+def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
+               faults: np.ndarray, noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray) -> None:
+    """Sensors of tick 0 for every robot (state rows already hold the start poses on the floor; a
+    start inside a ramp footprint is placed on that ramp)."""
+    pose = np.zeros((4, 3))
+    for i in range(states.shape[0]):
+        st = states[i]
+        change_surface(st, ramps, cfg[C_MAXSTEP])
+        _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses, 0)
+        st[S_ANCX], st[S_ANCY], st[S_ANCZ], st[S_ANCT] = st[S_X], st[S_Y], st[S_Z], 0.0
+
+
+@njit(cache=True)
+def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
+            segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray,
+            noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray, tick: int) -> int:
+    """One control period for every running robot, after the controller's step on the inputs of
+    ``tick``; fills the inputs of ``tick + 1``. Returns how many robots are still running."""
+    pose = np.zeros((4, 3))
+    xy = np.zeros(2)
+    nsub = int(cfg[C_SUB])
+    dt = cfg[C_DT]
+    dt_s = dt / nsub
+    vmax = cfg[C_VMAX] / 1000.0
+    running = 0
+    for i in range(states.shape[0]):
+        st = states[i]
+        if st[S_OUT] != RUNNING:
+            active[i] = False
+            continue
+        judge_phase(st, int(phases[i]), tick, cfg)
+        if st[S_OUT] != RUNNING:
+            active[i] = False
+            continue
+        target_l = max(-vmax, min(vmax, left[i] / 1000.0))
+        target_r = max(-vmax, min(vmax, right[i] / 1000.0))
+        v_before = st[S_VLIN]
+        fell = False
+        for _ in range(nsub):
+            surf = int(st[S_SURF])
+            vl, sl = wheel_travel(st[S_VL], target_l, cfg[C_ACC], dt_s)
+            vr, sr = wheel_travel(st[S_VR], target_r, cfg[C_ACC], dt_s)
+            st[S_VL], st[S_VR] = vl, vr
+            ds = 0.5 * (sl + sr)
+            dphi = (sr - sl) / WHEEL_TRACK
+            hm = st[S_H] + 0.5 * dphi
+            ch, sh = math.cos(hm), math.sin(hm)
+            mx, my = ds * ch, ds * sh
+            x0, y0 = st[S_U], st[S_V]
+            xy[0], xy[1] = x0 + mx, y0 + my
+            contact, approach, nx, ny = resolve_contacts(xy, segs, bounds[surf, 0], bounds[surf, 2], mx, my)
+            st[S_U], st[S_V] = xy[0], xy[1]
+            h = st[S_H] + dphi
+            st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
+            ddx, ddy = xy[0] - x0, xy[1] - y0
+            st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy)
+            st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh)
+            st[S_ODA] += math.degrees(dphi)
+            pressed = approach > 1e-12
+            if pressed and st[S_CONTACT] == 0:
+                # a new collision: the normal velocity stops over contact_decel_time (thesis 4.3)
+                st[S_COLL] += 1
+                a = approach / dt_s / cfg[C_DECEL]
+                c, s = math.cos(st[S_H]), math.sin(st[S_H])
+                st[S_IMPT] = cfg[C_DECEL]
+                st[S_IMPF] = a * (nx * c + ny * s)
+                st[S_IMPL] = a * (-nx * s + ny * c)
+            # a contact starts with a push into the obstacle and lasts while within the slop
+            st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
+            if change_surface(st, ramps, cfg[C_MAXSTEP]):
+                fell = True
+                break
+        st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
+        st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
+        st[S_ACCF] = (st[S_VLIN] - v_before) / dt
+        _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses, tick + 1)
+        if st[S_IMPT] > 0.0:
+            st[S_IMPT] -= dt  # the window spans at least one sample (it was shown just now)
+        over_top = False
+        surf = int(st[S_SURF])
+        if surf > 0:
+            c, s = math.cos(st[S_H]), math.sin(st[S_H])
+            for k in (1, 2):
+                if st[S_U] + c * CLIFF_F[k] - s * CLIFF_L[k] > ramps[surf - 1][R_LEN]:
+                    over_top = True
+        judge_motion(st, ramps, over_top, fell, tick + 1, cfg)
+        if st[S_OUT] != RUNNING:
+            active[i] = False
+        else:
+            running += 1
+    return running
+
+
+class Simulator:
+    """``n`` robots in one world. Use :meth:`step` once per control period after the controller.
+
+    :param seeds: one seed per robot (fault noise); ``n = len(seeds)``.
+    :param start_poses: one start pose per robot (default: the world's start pose).
+    :param max_time: time cap, s (outcome ``timeout``).
+    """
+
+    def __init__(self, world: World, *, seeds: Sequence[int], config: SimConfig | None = None,
+                 faults: FaultProfile | str = "clean", start_poses: Sequence[StartPose] | None = None,
+                 max_time: float = 3600.0) -> None:
+        self.config = config or SimConfig()
+        self.faults = resolve(faults)
+        self.seeds = [int(s) for s in seeds]
+        self.n = len(self.seeds)
+        if self.n < 1:
+            raise SimulationError("need at least one seed", field="seeds")
+        if not (isinstance(max_time, (int, float)) and math.isfinite(max_time) and max_time > 0):
+            raise SimulationError(f"expected a positive number of seconds, got {max_time!r}",
+                                  field="max_time")
+        poses = list(start_poses) if start_poses is not None else [world.start] * self.n
+        if len(poses) != self.n:
+            raise SimulationError(f"expected {self.n} start poses, got {len(poses)}", field="start_poses")
+        self.scene: Scene = compile_scene(world, self.config)
+        self.max_ticks = int(math.ceil(max_time / self.config.dt - 1e-9))
+        self.cfg = self.config.kernel_array(max_ticks=self.max_ticks)
+        self.fault_array = self.faults.as_array()
+        self.presses = self.config.press_intervals()
+        self.noise = NoiseSource(self.seeds, enabled=not self.faults.is_clean)
+        self.state = np.zeros((self.n, S_SIZE))
+        self.state[:, S_U] = [p.x for p in poses]
+        self.state[:, S_V] = [p.y for p in poses]
+        self.state[:, S_H] = [math.atan2(math.sin(p.heading), math.cos(p.heading)) for p in poses]
+        self.state[:, S_CLIMBT] = -1.0
+        self.active = np.ones(self.n, dtype=np.bool_)
+        self.inputs = empty_inputs(self.n)
+        self.tick = 0
+        self.running = self.n
+        initialize(self.state, self.scene.segments, self.scene.seg_bounds, self.scene.ramps, self.cfg,
+                   self.fault_array, self.noise.block, self.noise.take(), self.inputs, self.presses)
+
+    @property
+    def time(self) -> float:
+        return self.tick * self.config.dt
+
+    def step(self, left: np.ndarray, right: np.ndarray, phases: np.ndarray) -> int:
+        """Advance one control period with the wheel commands and phases the controller gave for the
+        current inputs; returns how many robots are still running."""
+        self.running = advance(self.state, self.active, left, right, phases, self.scene.segments,
+                               self.scene.seg_bounds, self.scene.ramps, self.cfg, self.fault_array,
+                               self.noise.block, self.noise.take(), self.inputs, self.presses, self.tick)
+        self.tick += 1
+        return self.running
+
+    def abort(self, mask: np.ndarray, outcome: int) -> None:
+        """End the runs in ``mask`` (e.g. with ``error``) at the current tick."""
+        sel = mask & (self.state[:, S_OUT] == RUNNING)
+        self.state[sel, S_OUT] = outcome
+        self.state[sel, S_ENDT] = self.tick
+        self.active[sel] = False
+        self.running = int(self.active.sum())
+
+    # read-outs ---------------------------------------------------------------------------------
+    def world_pose(self) -> np.ndarray:
+        """``(n, 5)``: x, y, z, heading (world, of the forward axis' projection), surface id."""
+        return self.state[:, [S_X, S_Y, S_Z, S_WH, S_SURF]]
+
+    def column(self, name: str) -> np.ndarray:
+        """A state column by its ``S_*`` name without the prefix, e.g. ``column("COLL")``."""
+        from sim import kinematics
+
+        return self.state[:, getattr(kinematics, "S_" + name)]
+
+
+__all__ = ["INPUTS_DTYPE", "S_COLL", "S_DIST", "S_CLIMBT", "Simulator", "advance", "initialize"]

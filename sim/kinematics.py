@@ -1,0 +1,123 @@
+"""Robot state layout, differential-drive integration and surface changes (numba kernels).
+
+A robot's state is one float64 row of the ``(n, S_SIZE)`` state matrix (columns ``S_*``). Its pose
+is kept in the 2-D coordinates of the surface it is on (floor: world x, y; ramp: face u, v) with a
+heading in that plane, CCW from the surface's first axis; the 3-D pose is derived by :func:`frame`.
+
+Wheels follow their commands with a limited acceleration (``wheel_accel``); each wheel's travel over
+a sub-step is integrated exactly (ramp, then constant speed), and the pose moves along the chord at
+the mid-step heading. A floor robot whose centre enters a ramp footprint (only possible across the
+low end: the raised edges are walls, see :mod:`sim.scene`) moves onto the ramp; a ramp robot whose
+centre goes below the line where the face emerges from the floor moves back onto the floor. The
+heading is carried over by projecting the forward vector onto the new plane.
+
+All kernels are ``@njit(cache=True)`` and also run as plain Python (``NUMBA_DISABLE_JIT=1``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from sim.scene import R_ENTER, R_EU, R_EV, R_INV, R_LEN, R_N, R_ORIGIN, R_UENTRY, R_WID
+
+# state columns: pose, wheels, motion of the last tick, impact, odometry, referee
+S_U, S_V, S_H, S_SURF, S_VL, S_VR, S_VLIN, S_OMEGA, S_ACCF = range(9)
+S_IMPT, S_IMPF, S_IMPL, S_CONTACT, S_COLL, S_DIST = range(9, 15)
+S_ODD, S_ODA, S_REPD, S_REPA, S_NETD = range(15, 20)
+S_ONRAMP, S_TOP, S_CLIMBT, S_OUT, S_ENDT, S_ANCX, S_ANCY, S_ANCZ, S_ANCT, S_FALSE = range(20, 30)
+S_X, S_Y, S_Z, S_WH, S_TICK = range(30, 35)
+S_SIZE = 35
+
+
+@njit(cache=True)
+def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> None:
+    """Write the 3-D pose into ``out`` (4, 3): position, forward, left, up (world, unit vectors)."""
+    surf = int(state[S_SURF])
+    c, s = math.cos(state[S_H]), math.sin(state[S_H])
+    if surf == 0:
+        out[0, 0], out[0, 1], out[0, 2] = state[S_U], state[S_V], 0.0
+        out[1, 0], out[1, 1], out[1, 2] = c, s, 0.0
+        out[2, 0], out[2, 1], out[2, 2] = -s, c, 0.0
+        out[3, 0], out[3, 1], out[3, 2] = 0.0, 0.0, 1.0
+        return
+    r = ramps[surf - 1]
+    for k in range(3):
+        eu, ev, nk = r[R_EU + k], r[R_EV + k], r[R_N + k]
+        out[0, k] = r[R_ORIGIN + k] + state[S_U] * eu + state[S_V] * ev
+        out[1, k] = c * eu + s * ev
+        out[2, k] = -s * eu + c * ev  # n × forward, since (e_u, e_v, n) is right-handed
+        out[3, k] = nk
+
+
+@njit(cache=True)
+def plane_height(ramp: np.ndarray, u: float, v: float) -> float:
+    """Height above the floor of the (extended) face plane at face coordinates (u, v)."""
+    return ramp[R_ORIGIN + 2] + u * ramp[R_EU + 2] + v * ramp[R_EV + 2]
+
+
+@njit(cache=True)
+def wheel_travel(v0: float, target: float, accel: float, dt: float) -> tuple[float, float]:
+    """New wheel speed and the exact distance travelled in ``dt`` with an acceleration limit."""
+    dv = target - v0
+    t1 = min(dt, abs(dv) / accel) if accel > 0 else 0.0
+    a = accel if dv >= 0 else -accel
+    v1 = target if t1 < dt else v0 + a * dt
+    return v1, v0 * t1 + 0.5 * a * t1 * t1 + v1 * (dt - t1)
+
+
+@njit(cache=True)
+def to_ramp(state: np.ndarray, ramps: np.ndarray, r: int) -> None:
+    """Move a floor robot onto ramp ``r`` (its centre is inside the footprint)."""
+    ramp = ramps[r]
+    dx, dy = state[S_U] - ramp[R_ORIGIN], state[S_V] - ramp[R_ORIGIN + 1]
+    u = ramp[R_INV] * dx + ramp[R_INV + 1] * dy
+    v = ramp[R_INV + 2] * dx + ramp[R_INV + 3] * dy
+    fx, fy = math.cos(state[S_H]), math.sin(state[S_H])
+    a = fx * ramp[R_EU] + fy * ramp[R_EU + 1]
+    b = fx * ramp[R_EV] + fy * ramp[R_EV + 1]
+    state[S_U], state[S_V], state[S_H] = u, v, math.atan2(b, a)
+    state[S_SURF] = r + 1
+    state[S_ONRAMP] = 1.0
+
+
+@njit(cache=True)
+def to_floor(state: np.ndarray, ramps: np.ndarray) -> None:
+    """Move a ramp robot onto the floor below its centre."""
+    ramp = ramps[int(state[S_SURF]) - 1]
+    u, v = state[S_U], state[S_V]
+    c, s = math.cos(state[S_H]), math.sin(state[S_H])
+    fx = c * ramp[R_EU] + s * ramp[R_EV]
+    fy = c * ramp[R_EU + 1] + s * ramp[R_EV + 1]
+    state[S_U] = ramp[R_ORIGIN] + u * ramp[R_EU] + v * ramp[R_EV]
+    state[S_V] = ramp[R_ORIGIN + 1] + u * ramp[R_EU + 1] + v * ramp[R_EV + 1]
+    state[S_H] = math.atan2(fy, fx)
+    state[S_SURF] = 0.0
+
+
+@njit(cache=True)
+def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float) -> bool:
+    """Apply floor↔ramp transitions; returns True when the centre is over a drop (the robot fell)."""
+    surf = int(state[S_SURF])
+    if surf == 0:
+        for r in range(ramps.shape[0]):
+            ramp = ramps[r]
+            dx, dy = state[S_U] - ramp[R_ORIGIN], state[S_V] - ramp[R_ORIGIN + 1]
+            u = ramp[R_INV] * dx + ramp[R_INV + 1] * dy
+            v = ramp[R_INV + 2] * dx + ramp[R_INV + 3] * dy
+            if ramp[R_UENTRY] <= u <= ramp[R_LEN] and 0.0 <= v <= ramp[R_WID] and ramp[R_ENTER] > 0:
+                to_ramp(state, ramps, r)
+                return False
+        return False
+    ramp = ramps[surf - 1]
+    u, v = state[S_U], state[S_V]
+    if u < ramp[R_UENTRY]:
+        to_floor(state, ramps)
+        return False
+    if u > ramp[R_LEN] or v < 0.0 or v > ramp[R_WID]:
+        if plane_height(ramp, u, v) > max_step:
+            return True  # centre of mass over the edge: the robot falls off (SPEC §2 "fell")
+        to_floor(state, ramps)
+    return False

@@ -1,0 +1,125 @@
+"""Running missions: a batch of seeded runs of one controller kind in one world.
+
+Seeds decide everything random: robot ``i`` of a batch draws its sensor faults from ``seeds[i]``,
+and controllers with a ``reseed(seeds)`` method (optional, e.g. :class:`~sim.bounce.BounceController`)
+are reseeded with the same list — so a batch of n gives the same per-robot results as n single runs.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from hillclimb.errors import SimulationError
+from sim.config import SimConfig
+from sim.engine import Simulator
+from sim.faults import FaultProfile, resolve
+from sim.interface import Controller
+from sim.kinematics import S_CLIMBT, S_COLL, S_DIST, S_ENDT, S_OUT
+from sim.referee import ERROR, outcome_name
+from sim.robot import BODY_RADIUS
+from sim.scene import compile_scene
+from sim.trace import Recorder, Trace
+from sim.world.model import StartPose, World
+
+
+@dataclass
+class MissionResult:
+    """The outcome of one run (times in simulated seconds, distance in metres)."""
+
+    seed: int
+    outcome: str
+    search_time: float | None
+    mission_time: float
+    collisions: int
+    distance: float
+    ticks: int
+    trace: Trace | None = None
+    detail: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready values (without the trace)."""
+        return {"seed": self.seed, "outcome": self.outcome, "search_time": self.search_time,
+                "mission_time": self.mission_time, "collisions": self.collisions, "distance": self.distance,
+                "ticks": self.ticks, "detail": self.detail}
+
+
+def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
+                 config: SimConfig | None = None,
+                 faults: FaultProfile | str = "clean", max_time: float = 3600.0,
+                 start_poses: Sequence[StartPose] | None = None, record: bool = False,
+                 progress: Callable[[float], None] | None = None) -> list[MissionResult]:
+    """Run ``len(seeds)`` missions in lockstep, robot ``i`` controlled by ``controller``'s robot ``i``.
+
+    :param progress: called now and then with the fraction of ``max_time`` simulated.
+    """
+    seeds = [int(s) for s in seeds]
+    if getattr(controller, "n", None) != len(seeds):
+        raise SimulationError(f"the controller drives {getattr(controller, 'n', '?')} robots but "
+                              f"{len(seeds)} seeds were given", field="seeds")
+    config = config or SimConfig()
+    profile = resolve(faults)
+    sim = Simulator(world, seeds=seeds, config=config, faults=profile, start_poses=start_poses,
+                    max_time=max_time)
+    reseed = getattr(controller, "reseed", None)
+    if callable(reseed):
+        reseed(seeds)
+    recorder = Recorder(len(seeds)) if record else None
+    detail = ""
+    report_every = max(1, int(round(10.0 / config.dt)))
+    while sim.running:
+        try:
+            left, right = controller.step(sim.inputs, sim.active)
+            phases = controller.phases()
+            if recorder is not None:
+                recorder.append(sim.time, sim.world_pose(), sim.inputs, left, right, phases,
+                                controller.states(), controller.fired(), sim.active)
+        except Exception as exc:  # a controller bug ends its runs as "error", never the whole program
+            detail = f"{type(exc).__name__}: {exc}"
+            sim.abort(sim.active.copy(), ERROR)
+            break
+        sim.step(left, right, phases)
+        if progress is not None and sim.tick % report_every == 0:
+            progress(min(1.0, sim.time / max_time))
+    if progress is not None:
+        progress(1.0)
+    results = []
+    for i, seed in enumerate(seeds):
+        st = sim.state[i]
+        outcome = outcome_name(int(st[S_OUT]))
+        trace = None
+        if recorder is not None:
+            trace = recorder.trace(i, {
+                "world": world.name, "seed": seed, "controller": type(controller).__name__,
+                "params": getattr(controller, "params", None), "faults": profile.to_dict(),
+                "config": config.to_dict(), "outcome": outcome, "dt": config.dt})
+        results.append(MissionResult(
+            seed=seed, outcome=outcome,
+            search_time=float(st[S_CLIMBT] * config.dt) if st[S_CLIMBT] >= 0 else None,
+            mission_time=float(st[S_ENDT] * config.dt), collisions=int(st[S_COLL]),
+            distance=float(st[S_DIST]),
+            ticks=int(st[S_ENDT]), trace=trace, detail=detail if outcome == "error" else ""))
+    return results
+
+
+def start_jitter(world: World, *, seed: int, position_sd: float, heading_sd: float,
+                 config: SimConfig | None = None) -> StartPose:
+    """The world's start pose perturbed by seeded Gaussian noise (metres, radians), redrawn until the
+    body is clear of every floor obstacle and ramp (the unperturbed pose after 100 failed draws)."""
+    if not all(math.isfinite(v) and v >= 0 for v in (position_sd, heading_sd)):
+        raise SimulationError("standard deviations must be finite and ≥ 0", field="start_jitter")
+    scene = compile_scene(world, config or SimConfig())
+    rng = np.random.default_rng(np.random.SeedSequence([int(seed) & 0xFFFFFFFF, 0x57]))
+    s = world.start
+    for _ in range(100):
+        dx, dy = rng.normal(0.0, position_sd, 2)
+        dh = rng.normal(0.0, heading_sd)
+        x, y = s.x + float(dx), s.y + float(dy)
+        if scene.floor_clearance(x, y) >= BODY_RADIUS + 0.01:
+            h = s.heading + float(dh)
+            return StartPose(x=x, y=y, heading=math.atan2(math.sin(h), math.cos(h)))
+    return s

@@ -1,0 +1,275 @@
+"""Random solvable worlds, for running the thesis's experiments in many environments (thesis §6.1).
+
+A world is a room with CyberSim-like perimeter walls (0.31 m high, SPEC §5), random blocks, one ramp
+(a thin board with a random pose, length, width and slope of 9–15°, its low edge on the floor and its
+top edge ending in a drop), optionally a box lying on the ramp, and a start pose on the floor clear of
+everything. *Solvable* means the robot disc can drive from the start to the foot of the ramp: checked
+by a flood fill over an occupancy grid whose obstacles are inflated by the robot radius. An attempt that
+fails is retried with the next derived seed (``SeedSequence([seed, attempt])``), so the same seed always
+gives the same world.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+from scipy import ndimage
+from scipy.spatial.transform import Rotation
+from shapely.geometry import Point, Polygon, box
+from shapely.ops import unary_union
+
+from hillclimb.errors import WorldError
+from sim.world.format import representable_angle
+from sim.world.mesh import footprint_tuple
+from sim.world.model import Box, RampFace, Solid, StartPose, World
+
+ROBOT_RADIUS = 0.165  # SPEC §3
+WALL_HEIGHT = 0.31  # SPEC §5
+WALL_THICKNESS = 0.103226  # as in the CyberSim NHC scenes
+BOARD_THICKNESS = 0.01  # Board_O1
+GRID_STEP = 0.04  # occupancy grid cell (m), well below the robot radius
+MAX_ATTEMPTS = 200
+_DROP_CLEARANCE = 0.4  # free floor beyond the top edge, so it ends in a drop rather than on a wall
+_APPROACH = 0.6  # free floor in front of the foot
+
+
+def generate_world(
+    *,
+    seed: int,
+    room: tuple[float, float] = (6.4, 6.4),
+    n_blocks: int = 4,
+    box_on_ramp: bool | None = None,
+    slope_deg: tuple[float, float] = (9.0, 15.0),
+    name: str | None = None,
+) -> World:
+    """A random solvable world; the same arguments always give the same world.
+
+    :param room: inner width (x) and depth (y) of the room including its walls, metres (≥ 2).
+    :param n_blocks: number of blocks placed (fewer when the room is too crowded to fit them).
+    :param box_on_ramp: put a 0.3 × 0.3 × 0.2 m box on the ramp (``None``: decided by the seed).
+    :param slope_deg: range the ramp slope is drawn from.
+    :raises WorldError: the arguments are out of range, or no solvable layout was found.
+    """
+    width, depth = (float(v) for v in room)
+    if not (2.0 <= width <= 100.0 and 2.0 <= depth <= 100.0):
+        raise WorldError(f"room must be 2…100 m on each side, got {width:g} × {depth:g}", field="room")
+    if n_blocks < 0:
+        raise WorldError(f"n_blocks must be ≥ 0, got {n_blocks}", field="n_blocks")
+    if not 1.0 <= slope_deg[0] <= slope_deg[1] <= 30.0:
+        raise WorldError(f"slope range must lie within 1…30°, got {slope_deg}", field="slope_deg")
+    for attempt in range(MAX_ATTEMPTS):
+        rng = np.random.default_rng(np.random.SeedSequence([seed & 0xFFFFFFFFFFFFFFFF, attempt]))
+        world = _attempt(
+            rng,
+            width,
+            depth,
+            n_blocks,
+            box_on_ramp,
+            slope_deg,
+            name or f"random-{seed}",
+            f"generate_world(seed={seed}, room=({width:g}, {depth:g}), "
+            f"n_blocks={n_blocks}, box_on_ramp={box_on_ramp}); attempt {attempt}",
+        )
+        if world is not None and reaches_ramp_foot(world):
+            return world
+    raise WorldError(
+        f"no solvable world found in {MAX_ATTEMPTS} attempts (room too small or too crowded?)", field="seed"
+    )
+
+
+def reaches_ramp_foot(world: World, *, step: float = GRID_STEP) -> bool:
+    """Whether the robot disc can drive on the floor from the start to the foot of the first ramp."""
+    ramps = world.ramps()
+    if not ramps:
+        return False
+    free, origin = free_space(world, step=step)
+    labels, _ = ndimage.label(free)
+    start = _cell((world.start.x, world.start.y), origin, step, free.shape)
+    goal = _cell(approach_point(ramps[0]), origin, step, free.shape)
+    if start is None or goal is None or not free[start] or not free[goal]:
+        return False
+    return bool(labels[start] == labels[goal])
+
+
+def free_space(world: World, *, step: float = GRID_STEP) -> tuple[np.ndarray, tuple[float, float]]:
+    """Boolean grid (iy, ix) of robot-centre positions clear of every obstacle (solids, boxes, ramp
+    boards: the robot may only enter a ramp at its foot) and of the arena edge; and the grid origin."""
+    xmin, ymin, xmax, ymax = world.arena
+    xs = np.arange(xmin + step / 2, xmax, step)
+    ys = np.arange(ymin + step / 2, ymax, step)
+    gx, gy = np.meshgrid(xs, ys)
+    blocked = obstacle_union(world).buffer(ROBOT_RADIUS)
+    inside = box(xmin, ymin, xmax, ymax).buffer(-ROBOT_RADIUS)
+    free = shapely.contains_xy(inside, gx, gy) & ~shapely.contains_xy(blocked, gx, gy)
+    return free, (xmin, ymin)
+
+
+def obstacle_union(world: World) -> shapely.Geometry:
+    """Footprint of everything the robot cannot drive through on the floor."""
+    parts = [Polygon(s.footprint) for s in world.solids]
+    parts += [shapely.convex_hull(shapely.MultiPoint(b.corners()[:, :2])) for b in world.boxes]
+    return unary_union(parts)
+
+
+def approach_point(face: RampFace) -> tuple[float, float]:
+    """A floor point just in front of the ramp's foot, on its centre line."""
+    foot = face.foot()
+    e = np.asarray(face.e_u[:2]) / np.linalg.norm(face.e_u[:2])
+    p = foot[:2] - (ROBOT_RADIUS + 2 * GRID_STEP) * e
+    return float(p[0]), float(p[1])
+
+
+def _cell(
+    p: tuple[float, float], origin: tuple[float, float], step: float, shape: tuple[int, ...]
+) -> tuple[int, int] | None:
+    ix, iy = int((p[0] - origin[0]) // step), int((p[1] - origin[1]) // step)
+    return (iy, ix) if 0 <= iy < shape[0] and 0 <= ix < shape[1] else None
+
+
+def _walls(width: float, depth: float) -> list[Solid]:
+    t = WALL_THICKNESS
+    rects = [
+        (0, 0, width, t),
+        (width - t, t, width, depth - t),
+        (0, depth - t, width, depth),
+        (0, t, t, depth - t),
+    ]
+    return [Solid(f"wall-{i + 1}", footprint_tuple(box(*r)), WALL_HEIGHT) for i, r in enumerate(rects)]
+
+
+def _ramp(
+    rng: np.random.Generator, interior: Polygon, width: float, depth: float, slope_deg: tuple[float, float]
+) -> tuple[Box, Polygon] | None:
+    size = min(width, depth)
+    length_max = min(4.0, 0.55 * size)
+    board_w_max = min(1.5, 0.35 * size)
+    for _ in range(200):
+        length = float(rng.uniform(0.6 * length_max, length_max))
+        board_w = float(rng.uniform(min(0.8, board_w_max), board_w_max))
+        slope = math.radians(float(rng.uniform(*slope_deg)))
+        yaw = float(rng.uniform(-math.pi, math.pi))
+        foot = np.array([rng.uniform(0, width), rng.uniform(0, depth), 0.0])
+        rot = Rotation.from_euler("ZX", [yaw, slope])  # intrinsic: yaw, then tilt about the local x axis
+        mat = rot.as_matrix()
+        e_u, normal = mat[:, 1], mat[:, 2]
+        centre = foot + e_u * (length / 2) - normal * (BOARD_THICKNESS / 2)
+        rotvec = rot.as_rotvec()
+        angle = float(np.linalg.norm(rotvec))
+        axis = tuple(float(c) for c in rotvec / angle)
+        angle = representable_angle(angle)  # so that save → load gives an equal world
+        board = Box(
+            "ramp",
+            tuple(float(c) for c in centre),
+            axis,
+            angle,  # type: ignore[arg-type]
+            (board_w, length, BOARD_THICKNESS),
+            "ramp",
+        )
+        face = board.top_face()
+        footprint = Polygon(face.corners()[:, :2])
+        ehat = np.asarray(face.e_u[:2]) / np.linalg.norm(face.e_u[:2])
+        zone = unary_union(
+            [
+                footprint,
+                shapely.affinity.translate(footprint, *(ehat * _DROP_CLEARANCE)),
+                shapely.affinity.translate(footprint, *(-ehat * _APPROACH)),
+            ]
+        ).convex_hull
+        if interior.contains(zone):
+            return board, zone
+    return None
+
+
+def _attempt(
+    rng: np.random.Generator,
+    width: float,
+    depth: float,
+    n_blocks: int,
+    box_on_ramp: bool | None,
+    slope_deg: tuple[float, float],
+    name: str,
+    source: str,
+) -> World | None:
+    solids = _walls(width, depth)
+    interior = box(WALL_THICKNESS, WALL_THICKNESS, width - WALL_THICKNESS, depth - WALL_THICKNESS)
+    placed = _ramp(rng, interior.buffer(-0.05), width, depth, slope_deg)
+    if placed is None:
+        return None
+    board, keep_clear = placed
+    ramp = Box("ramp-1", board.position, board.axis, board.angle, board.size, "ramp")
+    boxes = [ramp]
+    with_box = bool(rng.random() < 0.5) if box_on_ramp is None else box_on_ramp
+    if with_box:
+        boxes.append(_box_on(ramp, rng))
+    taken: list[Polygon] = [keep_clear]
+    for k in range(n_blocks):
+        for _ in range(60):
+            bw, bd = float(rng.uniform(0.2, 0.9)), float(rng.uniform(0.1, 0.6))
+            cx, cy = float(rng.uniform(0, width)), float(rng.uniform(0, depth))
+            rect = shapely.affinity.rotate(
+                box(cx - bw / 2, cy - bd / 2, cx + bw / 2, cy + bd / 2),
+                float(rng.uniform(0, 180)),
+                origin=(cx, cy),
+            )
+            if interior.contains(rect) and not any(rect.buffer(0.1).intersects(t) for t in taken):
+                height = round(float(rng.uniform(0.15, 0.5)), 3)
+                solids.append(Solid(f"block-{k + 1}", footprint_tuple(rect), height))
+                taken.append(rect)
+                break
+    start = _start(rng, interior, solids, boxes)
+    if start is None:
+        return None
+    face = ramp.top_face()
+    notes = (
+        f"ramp ramp-1: slope {math.degrees(face.tilt):.2f}°, length {face.length:.2f} m, width "
+        f"{face.width:.2f} m, top edge {face.top_height:.3f} m high",
+    )
+    return World(
+        name=name,
+        arena=(0.0, 0.0, width, depth),
+        start=start,
+        solids=tuple(solids),
+        boxes=tuple(boxes),
+        source=source,
+        notes=notes,
+    )
+
+
+def _box_on(ramp: Box, rng: np.random.Generator) -> Box:
+    """A 0.3 × 0.3 × 0.2 m box lying on the ramp's surface (like CyberSim's Support_O2)."""
+    face = ramp.top_face()
+    size = (0.3, 0.3, 0.2)
+    u = float(rng.uniform(0.35, 0.8)) * face.length
+    v = float(rng.uniform(0.3, 0.7)) * face.width
+    ramp_rot = Rotation.from_rotvec(np.asarray(ramp.axis) * ramp.angle)
+    rot = ramp_rot * Rotation.from_euler("z", float(rng.uniform(0, math.pi / 2)))
+    centre = face.point(u, v) + np.asarray(face.normal) * (size[2] / 2)
+    rotvec = rot.as_rotvec()
+    angle = float(np.linalg.norm(rotvec))
+    return Box(
+        "box-on-ramp",
+        tuple(float(c) for c in centre),
+        tuple(float(c) for c in rotvec / angle),  # type: ignore[arg-type]
+        representable_angle(angle),
+        size,
+        "block",
+    )
+
+
+def _start(
+    rng: np.random.Generator, interior: Polygon, solids: list[Solid], boxes: list[Box]
+) -> StartPose | None:
+    blocked = unary_union(
+        [Polygon(s.footprint) for s in solids]
+        + [shapely.convex_hull(shapely.MultiPoint(b.corners()[:, :2])) for b in boxes]
+    )
+    x0, y0, x1, y1 = interior.bounds
+    for _ in range(200):
+        x, y = float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1))
+        disc = Point(x, y).buffer(ROBOT_RADIUS + 0.1)
+        if interior.contains(disc) and not disc.intersects(blocked):
+            heading = math.radians(round(float(rng.uniform(-180.0, 180.0)), 1))
+            return StartPose(x=round(x, 4), y=round(y, 4), heading=heading)
+    return None

@@ -1,0 +1,240 @@
+"""Top view of a world (matplotlib, Agg, no pyplot state): floor, solids shaded by height with a colour
+bar, ramps shaded along the slope with an up-slope arrow and their top edge (a drop) marked, blocks,
+the start pose, and optionally a trajectory and named markers."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.cm import ScalarMappable
+from matplotlib.collections import PolyCollection
+from matplotlib.colors import Normalize
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
+
+from hillclimb.errors import WorldError
+from sim.world.model import World
+
+ROBOT_RADIUS = 0.165  # SPEC §3
+CMAP = "viridis"
+FORMATS = (".png", ".svg", ".pdf")
+_RAMP_STRIPS = 16
+
+
+def draw_world(ax: Axes, world: World, *, norm: Normalize | None = None) -> ScalarMappable:
+    """Draw ``world`` into ``ax`` (x/y in metres, equal aspect); returns the height colour mapping so the
+    caller can add a colour bar."""
+    norm = norm or Normalize(vmin=0.0, vmax=max(0.1, _max_height(world)))
+    mapping = ScalarMappable(norm=norm, cmap=CMAP)
+    xmin, ymin, xmax, ymax = world.arena
+    ax.add_patch(
+        Rectangle(
+            (xmin, ymin), xmax - xmin, ymax - ymin, facecolor="#f2f0eb", edgecolor="#8a8a8a", lw=1.0, zorder=0
+        )
+    )
+    if world.solids:
+        polys = [np.asarray(s.footprint) for s in sorted(world.solids, key=lambda s: s.height)]
+        heights = [s.height for s in sorted(world.solids, key=lambda s: s.height)]
+        ax.add_collection(
+            PolyCollection(
+                polys, facecolors=mapping.to_rgba(heights), edgecolors="#333333", linewidths=0.6, zorder=2
+            )
+        )
+    for face in world.ramps():
+        _draw_ramp(ax, face, mapping)
+    for blk in world.blocks():
+        corners = blk.corners()
+        hull = _convex_hull(corners[:, :2])
+        ax.add_patch(
+            _polygon(
+                hull,
+                facecolor=mapping.to_rgba(float(corners[:, 2].max())),
+                edgecolor="black",
+                lw=0.9,
+                zorder=5,
+            )
+        )
+        cx, cy = hull.mean(axis=0)
+        ax.annotate(
+            blk.name,
+            (cx, cy),
+            xytext=(0, -9),
+            textcoords="offset points",
+            fontsize=6.5,
+            ha="center",
+            va="top",
+            zorder=6,
+            bbox={"boxstyle": "round,pad=0.15", "facecolor": "white", "edgecolor": "none", "alpha": 0.75},
+        )
+    s = world.start
+    ax.add_patch(
+        Circle((s.x, s.y), ROBOT_RADIUS, facecolor="#ffffffcc", edgecolor="#d62728", lw=1.5, zorder=8)
+    )
+    ax.add_patch(
+        FancyArrowPatch(
+            (s.x, s.y),
+            (s.x + 0.32 * math.cos(s.heading), s.y + 0.32 * math.sin(s.heading)),
+            arrowstyle="-|>",
+            mutation_scale=14,
+            color="#d62728",
+            lw=1.8,
+            zorder=9,
+        )
+    )
+    ax.annotate(
+        "start",
+        (s.x, s.y - ROBOT_RADIUS - 0.05),
+        ha="center",
+        va="top",
+        fontsize=8,
+        color="#d62728",
+        zorder=9,
+    )
+    pad = 0.15
+    ax.set_xlim(xmin - pad, xmax + pad)
+    ax.set_ylim(ymin - pad, ymax + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(True, color="#cfcfcf", lw=0.4, zorder=1)
+    ax.set_axisbelow(True)
+    return mapping
+
+
+def save_world_picture(
+    world: World,
+    path: str | Path,
+    *,
+    trajectory: np.ndarray | None = None,
+    title: str | None = None,
+    markers: dict[str, tuple[float, float]] | None = None,
+) -> None:
+    """Write the top view to ``path`` (.png, .svg or .pdf by extension).
+
+    :param trajectory: robot centre positions, shape (N, 2), world metres; start and end are marked.
+    :param markers: labelled points, ``{label: (x, y)}`` (e.g. where the hill was detected).
+    """
+    path = Path(path)
+    if path.suffix.lower() not in FORMATS:
+        raise WorldError(
+            f"picture format {path.suffix!r} not supported; use one of {', '.join(FORMATS)}", field="output"
+        )
+    xmin, ymin, xmax, ymax = world.arena
+    aspect = (ymax - ymin) / max(1e-9, xmax - xmin)
+    fig = Figure(figsize=(8.0, max(3.0, min(14.0, 6.8 * aspect + 1.0))), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    mapping = draw_world(ax, world)
+    if trajectory is not None:
+        xy = np.asarray(trajectory, dtype=float).reshape(-1, 2)
+        if len(xy):
+            ax.plot(xy[:, 0], xy[:, 1], color="#1f77b4", lw=1.1, alpha=0.9, zorder=10, label="trajectory")
+            ax.plot(*xy[0], "o", color="#2ca02c", ms=7, mec="black", zorder=11, label="trajectory start")
+            ax.plot(*xy[-1], "X", color="#d62728", ms=9, mec="black", zorder=11, label="trajectory end")
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=3, fontsize=8, frameon=False)
+    for label, (mx, my) in (markers or {}).items():
+        ax.plot(mx, my, "*", color="#ff7f0e", ms=12, mec="black", zorder=12)
+        ax.annotate(label, (mx, my), xytext=(5, 5), textcoords="offset points", fontsize=8, zorder=12)
+    fig.colorbar(mapping, ax=ax, shrink=0.8, label="height above floor (m)")
+    ax.set_title(title if title is not None else world.name)
+    try:
+        fig.savefig(path, dpi=130)
+    except OSError as exc:
+        raise WorldError(f"cannot write picture: {exc.strerror}", file=path) from None
+
+
+def _draw_ramp(ax: Axes, face, mapping: ScalarMappable) -> None:  # type: ignore[no-untyped-def]
+    """The part of the board above the floor, in strips shaded by height; arrow up-slope; top edge."""
+    u0, w = face.floor_u(), face.width
+    us = np.linspace(min(u0, face.floor_u(0.0), face.floor_u(w)), face.length, _RAMP_STRIPS + 1)
+    strips, colours = [], []
+    for a, b in zip(us[:-1], us[1:], strict=True):
+        quad = np.array([face.point(a, 0), face.point(a, w), face.point(b, w), face.point(b, 0)])
+        strips.append(quad[:, :2])
+        colours.append(mapping.to_rgba(max(0.0, float(quad[:, 2].mean()))))
+    ax.add_collection(PolyCollection(strips, facecolors=colours, edgecolors="none", zorder=3))
+    outline = np.array(
+        [face.point(us[0], 0), face.point(us[0], w), face.point(face.length, w), face.point(face.length, 0)]
+    )[:, :2]
+    ax.add_patch(_polygon(outline, facecolor="none", edgecolor="#333333", lw=0.8, zorder=4))
+    foot = face.point(u0, w / 2)
+    top = face.point(face.length, w / 2)
+    tail = foot + 0.15 * (top - foot)
+    ax.add_patch(
+        FancyArrowPatch(
+            tuple(tail[:2]),
+            tuple((foot + 0.85 * (top - foot))[:2]),
+            arrowstyle="-|>",
+            mutation_scale=18,
+            color="white",
+            lw=2.2,
+            zorder=6,
+        )
+    )
+    edge = np.array([face.point(face.length, 0), face.point(face.length, w)])
+    ax.plot(edge[:, 0], edge[:, 1], color="#d62728", lw=3.0, zorder=6, solid_capstyle="butt")
+    box_style = {"boxstyle": "round,pad=0.2", "facecolor": "white", "edgecolor": "none", "alpha": 0.8}
+    out = np.asarray(face.e_u[:2]) / max(1e-12, float(np.linalg.norm(face.e_u[:2])))
+    ax.annotate(
+        f"drop, {face.top_height:.2f} m",
+        tuple(top[:2]),
+        xytext=tuple(12 * out),
+        textcoords="offset points",
+        ha="center",
+        va="center",
+        fontsize=7,
+        color="#d62728",
+        zorder=7,
+        bbox=box_style,
+    )
+    ax.annotate(
+        f"{face.name}, {math.degrees(face.tilt):.2f}°",
+        tuple(foot[:2]),
+        xytext=(0, -4),
+        textcoords="offset points",
+        ha="center",
+        va="top",
+        fontsize=7,
+        zorder=7,
+        bbox=box_style,
+    )
+
+
+def _max_height(world: World) -> float:
+    hs = [s.height for s in world.solids] + [float(b.corners()[:, 2].max()) for b in world.boxes]
+    return max(hs, default=0.0)
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """Monotone-chain hull of 2-D points, counter-clockwise."""
+    pts = sorted(set(map(tuple, np.round(points, 9))))
+    if len(pts) < 3:
+        return np.asarray(pts)
+
+    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        out: list[tuple[float, float]] = []
+        for p in seq:
+            while (
+                len(out) >= 2
+                and (
+                    (out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                    - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])
+                )
+                <= 0
+            ):
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(pts[::-1])
+    return np.asarray(lower[:-1] + upper[:-1])
+
+
+def _polygon(points: np.ndarray, **kw):  # type: ignore[no-untyped-def]
+    from matplotlib.patches import Polygon as MplPolygon
+
+    return MplPolygon(points, closed=True, **kw)

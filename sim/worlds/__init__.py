@@ -1,0 +1,1 @@
+"""Built-in world files (project format, see :mod:`sim.world.format`)."""

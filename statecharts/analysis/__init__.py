@@ -1,0 +1,37 @@
+"""``hillclimb check``: model checks on a parsed chart.
+
+:func:`check_model` gathers, in this order: constructs outside the C-translatable subset, Moore
+violations and undeclared names (:mod:`statecharts.expressions`, the loader's own checks, here as
+findings); structure (bad initials, unreachable and trap states, history never re-entered:
+:mod:`.structure`); guards never true and guard overlaps without priority (z3, :mod:`.guards`);
+unused declarations. Errors make ``check`` exit non-zero; warnings are listed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from statecharts.analysis.guards import guard_findings
+from statecharts.analysis.structure import structure_findings, usage_findings
+from statecharts.expressions import check_chart_code
+from statecharts.loader import default_navigation
+from statecharts.model import ChartModel, Finding
+
+__all__ = ["check_model"]
+
+
+def _bound_parameters() -> tuple[str, ...]:
+    try:
+        from runtime.navigation import BOUND_PARAMETERS
+    except ImportError:
+        return ()
+    return tuple(BOUND_PARAMETERS)
+
+
+def check_model(model: ChartModel, *, navigation: Mapping[str, object] | None = None) -> list[Finding]:
+    """Every finding on ``model`` (loaded with ``lenient=True`` to see code problems as findings)."""
+    navigation = default_navigation() if navigation is None else navigation
+    code, _use = check_chart_code(model, navigation=navigation)
+    findings = [*code, *structure_findings(model), *guard_findings(model, navigation=navigation)]
+    findings += usage_findings(model, bound=_bound_parameters())
+    return findings

@@ -1,0 +1,196 @@
+"""Structural checks on the state graph (networkx): initials, reachability, traps, history, names.
+
+The graph has two nodes per state: ``("in", S)`` (S is being entered) and ``("at", S)`` (S is active).
+Entering S activates it and, for a compound state, enters its initial (all regions of an orthogonal
+state; a history state's memory or its parent's initial). An active state lets its transitions fire
+and keeps its parent active (an enclosing state's transitions fire from any descendant, sismic's
+inner-first semantics, SPEC §2). A state is reachable when ``("at", S)`` is reachable from
+``("in", root)``; a basic state is a trap when no final state is reachable from ``("at", S)``.
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Iterable
+
+import networkx as nx
+
+from statecharts.model import ChartModel, Finding
+
+
+def state_graph(model: ChartModel) -> nx.DiGraph:
+    """The entered/active graph described in the module docstring."""
+    g = nx.DiGraph()
+    for s in model.states.values():
+        g.add_edge(("in", s.name), ("at", s.name))
+        if s.parent is not None:
+            g.add_edge(("at", s.name), ("at", s.parent))
+        if s.kind == "compound" and s.initial in model.states:
+            g.add_edge(("in", s.name), ("in", s.initial))
+        elif s.kind == "orthogonal":
+            for child in s.children:
+                g.add_edge(("in", s.name), ("in", child))
+        elif s.is_history and s.parent is not None:
+            parent = model.states[s.parent]
+            default = s.memory or parent.initial
+            if default in model.states:
+                g.add_edge(("in", s.name), ("in", default))
+    for t in model.transitions:
+        if t.target is not None:
+            g.add_edge(("at", t.source), ("in", t.target))
+    return g
+
+
+def structure_findings(model: ChartModel) -> list[Finding]:
+    """Bad initials and history memories, unreachable states, trap states, unused history states."""
+    findings: list[Finding] = []
+    for s in model.states.values():
+        if s.kind == "compound" and s.initial is None:
+            findings.append(
+                Finding(
+                    "initial",
+                    "error",
+                    f"state {s.name}",
+                    s.file,
+                    s.line,
+                    f"compound state has no 'initial' (children: {', '.join(s.children)})",
+                )
+            )
+        elif s.kind == "compound" and s.initial not in s.children:
+            findings.append(
+                Finding(
+                    "initial",
+                    "error",
+                    f"state {s.name}",
+                    s.file,
+                    s.line,
+                    f"initial {s.initial!r} is not one of its children ({', '.join(s.children)})",
+                )
+            )
+        if s.is_history and s.memory is not None and s.parent is not None:
+            siblings = model.states[s.parent].children
+            if s.memory not in siblings:
+                findings.append(
+                    Finding(
+                        "initial",
+                        "error",
+                        f"state {s.name}",
+                        s.file,
+                        s.line,
+                        f"memory {s.memory!r} is not a state of {s.parent}",
+                    )
+                )
+    g = state_graph(model)
+    reached = nx.descendants(g, ("in", model.root)) | {("in", model.root)}
+    for s in model.states.values():
+        if ("at", s.name) not in reached and not s.is_history:
+            findings.append(
+                Finding(
+                    "unreachable",
+                    "error",
+                    f"state {s.name}",
+                    s.file,
+                    s.line,
+                    "unreachable from the initial configuration",
+                )
+            )
+    finals = {("at", s.name) for s in model.states.values() if s.kind == "final"}
+    for s in model.states.values():
+        if s.kind != "basic" or ("at", s.name) not in reached:
+            continue
+        if not finals:
+            findings.append(
+                Finding(
+                    "trap",
+                    "warning",
+                    f"state {s.name}",
+                    s.file,
+                    s.line,
+                    "no final state can be reached (the chart has no final state)",
+                )
+            )
+        elif not finals & nx.descendants(g, ("at", s.name)):
+            findings.append(
+                Finding(
+                    "trap",
+                    "error",
+                    f"state {s.name}",
+                    s.file,
+                    s.line,
+                    "trap state: no final state can be reached from it",
+                )
+            )
+    targets = {t.target for t in model.transitions}
+    for s in model.states.values():
+        if s.is_history and s.name not in targets:
+            findings.append(
+                Finding(
+                    "history",
+                    "warning",
+                    f"state {s.name}",
+                    s.file,
+                    s.line,
+                    "history state is never re-entered (no transition targets it)",
+                )
+            )
+    return findings
+
+
+def _names(code: str) -> set[str]:
+    return {n.id for n in ast.walk(_tree(code, "guard")) if isinstance(n, ast.Name)}
+
+
+def usage_findings(model: ChartModel, *, bound: Iterable[str] = ()) -> list[Finding]:
+    """Declared names that no code reads or assigns (warnings); assigned-but-never-read variables.
+
+    :param bound: parameters used implicitly (bound into the navigation functions).
+    """
+    read: set[str] = set()
+    assigned: set[str] = set()
+    for _element, role, code, _line, _file in model.iter_code():
+        for node in ast.walk(_tree(code, role)):
+            if isinstance(node, ast.Name):
+                (assigned if isinstance(node.ctx, ast.Store) else read).add(node.id)
+            elif isinstance(node, ast.AugAssign) and isinstance(node.target, ast.Name):
+                read.add(node.target.id)
+    for s in model.states.values():
+        for condition in (*s.contracts.preconditions, *s.contracts.postconditions, *s.contracts.invariants):
+            read |= _names(condition.code)
+    for t in model.transitions:
+        for condition in (*t.contracts.preconditions, *t.contracts.postconditions, *t.contracts.invariants):
+            read |= _names(condition.code)
+    bound = set(bound) if model.navigation_used else set()
+    findings = []
+    for d in model.declarations.values():
+        if d.name in read or d.name in bound:
+            continue
+        if d.name in assigned:
+            findings.append(
+                Finding(
+                    "unused",
+                    "warning",
+                    f"declaration {d.name}",
+                    d.file,
+                    d.line,
+                    f"{d.kind} {d.name} is assigned but never read",
+                )
+            )
+        else:
+            findings.append(
+                Finding(
+                    "unused",
+                    "warning",
+                    f"declaration {d.name}",
+                    d.file,
+                    d.line,
+                    f"{d.kind} {d.name} is declared but never used",
+                )
+            )
+    return findings
+
+
+def _tree(code: str, role: str) -> ast.AST:
+    try:
+        return ast.parse(code.strip(), mode="eval" if role == "guard" else "exec")
+    except SyntaxError:
+        return ast.Module(body=[], type_ignores=[])

@@ -1,0 +1,142 @@
+"""Statechart subcommands: ``render``, ``check``, ``coverage`` (issue 4)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from hillclimb.errors import ChartError, ParameterError
+from statecharts.model import ChartModel, Finding
+
+#: chart the coverage command uses when neither ``--chart`` nor the trace metadata names one.
+DEFAULT_CHART = Path(__file__).resolve().parent / "charts" / "controller.yaml"
+
+
+def _params(items: list[str]) -> dict[str, str]:
+    from statecharts.declarations import parse_param_assignments
+
+    return parse_param_assignments(items)
+
+
+def render(
+    chart: Annotated[Path, typer.Argument(help="Statechart YAML (sismic format).")],
+    output: Annotated[Path, typer.Option("--output", "-o", help="Diagram: .svg, .png, .pdf, .dot or .puml.")],
+    machine: Annotated[
+        str | None, typer.Option("--machine", "-m", help="Draw only this compound state.")
+    ] = None,
+    rankdir: Annotated[str, typer.Option("--rankdir", help="Graphviz layout direction: TB or LR.")] = "TB",
+    param: Annotated[
+        list[str] | None, typer.Option("--param", "-p", metavar="NAME=VALUE", help="Override a parameter.")
+    ] = None,
+) -> None:
+    """Draw a statechart (Graphviz through pydot, or PlantUML through sismic)."""
+    from statecharts.loader import load_chart
+    from statecharts.render import render_chart
+
+    if rankdir not in ("TB", "LR", "BT", "RL"):
+        raise ParameterError(f"--rankdir must be TB, LR, BT or RL, not {rankdir!r}", field="--rankdir")
+    model = load_chart(chart, params=_params(param or []), lenient=True)
+    if machine is not None:
+        model = model.machine(machine)
+    render_chart(model, output, rankdir=rankdir)
+    typer.echo(f"wrote {output}")
+
+
+def _finding_json(f: Finding) -> dict[str, object]:
+    return {
+        "kind": f.kind,
+        "severity": f.severity,
+        "element": f.element,
+        "file": f.file,
+        "line": f.line,
+        "message": f.message,
+        "witness": dict(f.witness) if f.witness is not None else None,
+    }
+
+
+def check(
+    chart: Annotated[Path, typer.Argument(help="Statechart YAML (sismic format).")],
+    as_json: Annotated[bool, typer.Option("--json", help="Print the findings as JSON.")] = False,
+) -> None:
+    """Model checks: reachability, traps, initials, history, guard overlap (z3), never-true guards,
+    Moore rule, undeclared/unused names, constructs outside the C-translatable subset."""
+    from statecharts.analysis import check_model
+    from statecharts.loader import load_chart
+
+    model = load_chart(chart, lenient=True)
+    findings = check_model(model)
+    errors = [f for f in findings if f.severity == "error"]
+    if as_json:
+        typer.echo(
+            json.dumps(
+                {
+                    "chart": str(chart),
+                    "errors": len(errors),
+                    "warnings": len(findings) - len(errors),
+                    "findings": [_finding_json(f) for f in findings],
+                },
+                indent=2,
+            )
+        )
+    else:
+        for f in findings:
+            typer.echo(f"{f.severity}: {f.describe()}")
+        typer.echo(f"{chart}: {len(errors)} error(s), {len(findings) - len(errors)} warning(s)")
+    if errors:
+        raise typer.Exit(1)
+
+
+def _chart_for(traces: list[Path], chart: Path | None) -> ChartModel:
+    from sim.trace import Trace
+    from statecharts.loader import load_chart
+
+    if chart is None:
+        meta = Trace.load(traces[0]).metadata
+        named = meta.get("chart")
+        chart = Path(named) if isinstance(named, str) and named else DEFAULT_CHART
+        if not chart.is_file():
+            raise ChartError(
+                f"the trace names chart {str(chart)!r}, which does not exist; pass --chart",
+                file=traces[0],
+                field="--chart",
+            )
+    return load_chart(chart, lenient=True)
+
+
+def coverage(
+    traces: Annotated[list[Path], typer.Argument(help="Recorded trace files (.npz, from `hillclimb run`).")],
+    chart: Annotated[
+        Path | None,
+        typer.Option(
+            "--chart",
+            help="Statechart of the traces (default: the trace's metadata, else the thesis controller).",
+        ),
+    ] = None,
+    output: Annotated[
+        Path | None, typer.Option("--output", "-o", help="Coverage diagram (.svg/.png/.pdf/.dot).")
+    ] = None,
+) -> None:
+    """State and transition coverage of a chart over recorded traces, as a table and a diagram."""
+    from statecharts.coverage import coverage_from_traces
+    from statecharts.render import render_chart
+
+    model = _chart_for(traces, chart)
+    result = coverage_from_traces(model, traces)
+    typer.echo(result.table())
+    if output is not None:
+        if output.suffix.lower() == ".puml":
+            raise ParameterError(
+                "coverage diagrams are Graphviz only: use .svg, .png, .pdf or .dot", field="--output"
+            )
+        render_chart(model, output, states=result.states, transitions=result.transitions)
+        typer.echo(f"wrote {output}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``render``, ``check`` and ``coverage`` to the ``hillclimb`` command."""
+    app.command("render")(render)
+    app.command("check")(check)
+    app.command("coverage")(coverage)

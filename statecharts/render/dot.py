@@ -1,0 +1,153 @@
+"""Graph description → Graphviz (pydot): DOT text, or SVG/PNG/PDF through the ``dot`` program."""
+
+from __future__ import annotations
+
+import html
+import shutil
+from pathlib import Path
+
+import pydot
+
+from hillclimb.errors import ChartError
+from statecharts.render.graph import ChartGraph, Cluster, Edge, Node
+
+FORMATS = ("dot", "svg", "png", "pdf")
+_FONT = "Helvetica"
+_COVER = {"covered": ("#2e7d32", "#e8f5e9"), "uncovered": ("#c62828", "#ffebee")}
+
+
+class RenderError(ChartError):
+    """A diagram cannot be written (missing Graphviz, unknown format, unwritable file)."""
+
+
+def _q(text: str) -> str:
+    return html.escape(text, quote=True)
+
+
+def _label(title: str, lines: tuple[str, ...], *, bold: bool = True) -> str:
+    head = f"<b>{_q(title)}</b>" if bold else _q(title)
+    rows = [f'<tr><td align="center">{head}</td></tr>']
+    if lines:
+        rows.append("<hr/>")
+        rows += [f'<tr><td align="left"><font point-size="9">{_q(line)}</font></td></tr>' for line in lines]
+    return f'<<table border="0" cellborder="0" cellspacing="1" cellpadding="1">{"".join(rows)}</table>>'
+
+
+def _tooltip(text: str) -> str:
+    # pydot quotes attribute values; Graphviz keeps "&#10;" as a line break in SVG titles
+    return '"' + _q(text).replace("\n", "&#10;") + '"'
+
+
+def _node(node: Node) -> pydot.Node:
+    if node.kind == "initial":
+        return pydot.Node(node.id, shape="point", width="0.14", style="filled", fillcolor="black", label="")
+    colour, fill = _COVER.get(node.coverage or "", ("#37474f", "#fffde7"))
+    attrs: dict[str, str] = dict(fontname=_FONT, color=colour, fillcolor=fill, tooltip=_tooltip(node.tooltip))
+    if node.coverage == "uncovered":
+        attrs["style"] = '"rounded,filled,dashed"'
+    if node.kind in ("shallow_history", "deep_history"):
+        return pydot.Node(
+            node.id,
+            shape="circle",
+            width="0.35",
+            fixedsize="true",
+            label=_q(node.title),
+            style="filled",
+            **{k: v for k, v in attrs.items() if k != "style"},
+        )
+    attrs.setdefault("style", '"rounded,filled"')
+    if node.kind == "final":
+        attrs["peripheries"] = "2"
+    return pydot.Node(node.id, shape="box", margin="0.08,0.04", label=_label(node.title, node.lines), **attrs)
+
+
+def _cluster(cluster: Cluster) -> pydot.Cluster:
+    colour, fill = _COVER.get(
+        cluster.coverage or "", ("#546e7a", "#f5f7f8" if not cluster.region else "white")
+    )
+    style = "dashed" if cluster.region else "rounded"
+    if cluster.coverage == "uncovered":
+        style += ",dashed" if "dashed" not in style else ""
+    sub = pydot.Cluster(
+        cluster.id.removeprefix("cluster_"),
+        label=_label(cluster.title, cluster.lines),
+        style=f'"{style},filled"',
+        color=colour,
+        fillcolor=fill,
+        fontname=_FONT,
+        labeljust="l",
+        tooltip=_tooltip(cluster.tooltip or cluster.title),
+        margin="10",
+    )
+    for node in cluster.nodes:
+        sub.add_node(_node(node))
+    for child in cluster.clusters:
+        sub.add_subgraph(_cluster(child))
+    return sub
+
+
+def _edge(edge: Edge) -> pydot.Edge:
+    attrs: dict[str, str] = dict(fontname=_FONT, fontsize="9", color="#37474f", arrowsize="0.7")
+    if edge.label:
+        text = edge.label.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+        attrs["label"] = f'"{text}"'
+    attrs["tooltip"] = attrs["labeltooltip"] = _tooltip(edge.tooltip)
+    if edge.lhead:
+        attrs["lhead"] = edge.lhead
+    if edge.ltail:
+        attrs["ltail"] = edge.ltail
+    if edge.coverage is not None:
+        colour = _COVER[edge.coverage][0]
+        attrs.update(color=colour, fontcolor=colour)
+        attrs["penwidth"] = "2" if edge.coverage == "covered" else "1"
+        if edge.coverage == "uncovered":
+            attrs["style"] = "dashed"
+    return pydot.Edge(edge.source, edge.target, **attrs)
+
+
+def to_dot(graph: ChartGraph, *, rankdir: str = "TB") -> pydot.Dot:
+    """The pydot graph of a chart's graph description."""
+    dot = pydot.Dot(
+        graph_name='"' + graph.name.replace('"', "'") + '"',
+        graph_type="digraph",
+        compound="true",
+        rankdir=rankdir,
+        fontname=_FONT,
+        nodesep="0.35",
+        ranksep="0.45",
+        newrank="true",
+    )
+    dot.set_node_defaults(fontname=_FONT, fontsize="11")
+    dot.add_subgraph(_cluster(graph.top))
+    for edge in graph.edges:
+        dot.add_edge(_edge(edge))
+    return dot
+
+
+def write_dot(graph: ChartGraph, path: Path, *, rankdir: str = "TB") -> None:
+    """Write ``graph`` to ``path`` in the format of its suffix (:data:`FORMATS`).
+
+    :raises RenderError: unknown suffix, Graphviz missing for svg/png/pdf, or Graphviz failing.
+    """
+    fmt = path.suffix.lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise RenderError(
+            f"unknown diagram format {path.suffix!r}; use .svg, .png, .pdf, .dot or .puml", file=path
+        )
+    dot = to_dot(graph, rankdir=rankdir)
+    if fmt == "dot":
+        path.write_text(dot.to_string(), encoding="utf-8")
+        return
+    if shutil.which("dot") is None:
+        raise RenderError(
+            f"Graphviz 'dot' is not on PATH, needed for .{fmt} (install it: apt-get install "
+            "graphviz); .dot and .puml output work without it",
+            file=path,
+        )
+    try:
+        data = dot.create(format=fmt, prog="dot")
+    except Exception as exc:  # pydot raises bare exceptions with Graphviz's stderr
+        raise RenderError(
+            f"Graphviz failed: {str(exc).strip().splitlines()[-1] if str(exc).strip() else exc}", file=path
+        ) from None
+    path.write_bytes(data)

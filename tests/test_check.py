@@ -1,0 +1,120 @@
+"""hillclimb check: one fixture per defect kind, asserting the exact finding."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from hillclimb.cli import main
+from statecharts.analysis import check_model
+from statecharts.loader import load_chart
+from statecharts.model import Finding
+
+CHARTS = Path(__file__).parent / "fixtures" / "charts"
+
+
+def findings(name: str) -> list[Finding]:
+    return check_model(load_chart(CHARTS / f"{name}.yaml", lenient=True))
+
+
+def only(name: str, kind: str) -> Finding:
+    found = [f for f in findings(name) if f.kind == kind]
+    assert len(found) == 1, found
+    return found[0]
+
+
+def test_unreachable_state() -> None:
+    f = only("defect_unreachable", "unreachable")
+    assert (f.severity, f.element, f.line, f.message) == (
+        "error",
+        "state Orphan",
+        11,
+        "unreachable from the initial configuration",
+    )
+
+
+def test_trap_state() -> None:
+    f = only("defect_trap", "trap")
+    assert (f.severity, f.element, f.line) == ("error", "state Stuck", 13)
+    assert f.message == "trap state: no final state can be reached from it"
+
+
+def test_guard_overlap_with_witness() -> None:
+    f = only("defect_overlap", "overlap")
+    assert f.severity == "error"
+    assert f.element == "transition Drive -> Turn and transition Drive -> Backup"
+    assert f.line == 13
+    # the high-priority Drive -> Done does not conflict; the witness satisfies both guards
+    w = f.witness
+    assert w is not None and w["bumpLeft"] is True
+    assert w["wallSignal"] >= w["WALL_THRESHOLD"] and w["wallSignal"] > 100
+    assert 0 <= w["WALL_THRESHOLD"] <= 4095
+    assert "sismic raises NonDeterminismError" in f.message
+
+
+def test_never_true_guard() -> None:
+    f = only("defect_never_true", "never_true")
+    assert (f.severity, f.line, f.message) == (
+        "warning",
+        12,
+        "guard 'netDistance > LIMIT and netDistance < LIMIT' can never be true",
+    )
+
+
+def test_moore_violation_is_a_finding() -> None:
+    f = only("moore_violation", "moore")
+    assert (f.severity, f.line, f.element) == ("error", 13, "transition Drive -> Stop on bump (action)")
+
+
+def test_undeclared_variable() -> None:
+    f = only("defect_undeclared", "undeclared")
+    assert (f.severity, f.line, f.element) == ("error", 13, "transition A -> Done on go (guard)")
+    assert f.message.startswith("name 'counter' is not declared")
+
+
+def test_bad_initial() -> None:
+    f = only("defect_bad_initial", "initial")
+    assert (f.severity, f.element, f.line, f.message) == (
+        "error",
+        "state root",
+        4,
+        "initial 'Missing' is not one of its children (A, Done)",
+    )
+
+
+def test_sismic_style_examples() -> None:
+    micro = findings("sismic_microwave")
+    assert {(f.kind, f.severity) for f in micro} == {("trap", "warning"), ("unused", "warning")}
+    assert [f.message for f in micro if f.kind == "unused"] == ["variable power is declared but never used"]
+    elevator = findings("sismic_elevator")
+    assert [(f.kind, f.element) for f in elevator] == [("history", "state history")]
+
+
+def test_clean_chart_has_no_findings() -> None:
+    assert findings("search_machine") == []
+
+
+def test_cli_json_and_exit_status(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(CHARTS / "defect_trap.yaml"), "--json"]) == 1
+    report = json.loads(capsys.readouterr().out)
+    assert report["errors"] == 1
+    assert report["findings"][0] == {
+        "kind": "trap",
+        "severity": "error",
+        "element": "state Stuck",
+        "file": str(CHARTS / "defect_trap.yaml"),
+        "line": 13,
+        "message": "trap state: no final state can be reached from it",
+        "witness": None,
+    }
+    assert main(["check", str(CHARTS / "sismic_elevator.yaml")]) == 0
+    assert "0 error(s), 1 warning(s)" in capsys.readouterr().out
+
+
+def test_cli_malformed_yaml_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(CHARTS / "bad_yaml.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {CHARTS / 'bad_yaml.yaml'}:8: invalid YAML")
+    assert len(err.strip().splitlines()) == 1

@@ -1,0 +1,83 @@
+"""``hillclimb generate`` / ``hillclimb build``: libraries for Linux (gcc, clang) and Windows (mingw),
+export tables, and one clear message with exit status 2 for every bad argument."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from generator.build import build, exported_symbols
+from generator.c_layout import assemble
+from hillclimb.cli import main
+from hillclimb.errors import BuildError
+
+REPO = Path(__file__).resolve().parent.parent
+CHART = REPO / "statecharts" / "charts" / "controller.yaml"
+FIXTURE_CORE = Path(__file__).parent / "fixtures" / "c"
+NAV_EXPORTS = {"hc_nav_setup", "hc_nav_choose_heading", "hc_nav_mark_track",
+               "irobotNavigationStatechartSimulation"}
+
+
+@pytest.fixture
+def cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    monkeypatch.setenv("HILLCLIMB_CACHE", str(tmp_path / "cache"))
+    return tmp_path / "cache"
+
+
+def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    code = main(argv)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.mark.parametrize(("target", "cc", "name"), [("linux", "gcc", "libstatechart.so"),
+                                                    ("linux", "clang", "libstatechart.so"),
+                                                    ("windows", "gcc", "libstatechart.dll")])
+def test_build_command_writes_library_with_exports(tmp_path: Path, cache: Path,
+                                                   capsys: pytest.CaptureFixture[str],
+                                                   target: str, cc: str, name: str) -> None:
+    folder = assemble(FIXTURE_CORE, tmp_path / "ctl")
+    code, out, err = run(["build", str(folder), "--target", target, "--cc", cc], capsys)
+    assert (code, err) == (0, "")
+    assert (folder / name).is_file() and f"built {folder / name}" in out
+    assert exported_symbols(folder / name, target=target) >= NAV_EXPORTS
+    assert (folder / "Makefile").is_file()
+
+
+def test_generate_then_build_the_thesis_controller(tmp_path: Path, cache: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    out_dir = tmp_path / "gen"
+    code, out, err = run(["generate", str(CHART), "-o", str(out_dir), "--param", "N_DIRECTIONS=72"], capsys)
+    assert (code, err) == (0, ""), err
+    assert (out_dir / "irobotNavigationStatechart.c").is_file() and (out_dir / "navigation.c").is_file()
+    generated = "".join(p.read_text() for p in out_dir.glob("hc_core*"))
+    assert "72" in generated
+    code, out, err = run(["build", str(out_dir)], capsys)
+    assert (code, err) == (0, ""), err
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["build", "/no/such/folder"], "DIR: expected a folder"),
+    (["build", ".", "--target", "windows", "--cc", "clang"], "--cc: the Windows DLL is built with"),
+    (["generate", "/no/such/chart.yaml", "-o", "x"], "CHART: no such chart file"),
+    (["generate", str(CHART), "-o", "x", "--param", "DRIVE_SPEED"], "--param: expected NAME=VALUE"),
+    (["generate", str(CHART), "-o", "x", "--lab-headers", str(FIXTURE_CORE)], "missing lab header(s)"),
+    (["equivalence", "--faults", "noisy"], "unknown fault profile 'noisy'"),
+])
+def test_bad_arguments_exit_2_with_one_line(argv: list[str], message: str, tmp_path: Path,
+                                            monkeypatch: pytest.MonkeyPatch,
+                                            capsys: pytest.CaptureFixture[str]) -> None:
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run(argv, capsys)
+    assert code == 2
+    assert err.startswith("error: ") and message in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()  # nothing written on a bad argument
+
+
+def test_missing_compiler_is_a_build_error_naming_the_package(tmp_path: Path, cache: Path,
+                                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    folder = assemble(FIXTURE_CORE, tmp_path / "ctl")
+    monkeypatch.setenv("PATH", str(tmp_path / "empty"))
+    with pytest.raises(BuildError, match="apt-get install gcc-mingw-w64"):
+        build(folder, target="windows")
