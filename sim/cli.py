@@ -232,10 +232,10 @@ def trace_show(trace: Path = typer.Argument(..., help="Trace file (.npz).")) -> 
     from sim.trace import Trace
 
     tr = Trace.load(trace)
-    for key, value in sorted(tr.meta.items()):
+    for key, value in sorted(tr.metadata.items()):
         typer.echo(f"{key}: {value}")
     typer.echo(f"ticks: {len(tr)}")
-    counts = Counter(tr.states)
+    counts = Counter(tr.states())
     for state, ticks in counts.most_common():
         typer.echo(f"  {state:40s} {ticks:8d} ticks")
 

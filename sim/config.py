@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -72,7 +72,6 @@ class SimConfig:
     stuck_time: float = 600.0
     stuck_distance: float = 0.05
     end_on_false_hill: bool = True
-    extra: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         positive = ("dt", "max_wheel_speed", "wheel_accel", "contact_decel_time", "stuck_time",
@@ -110,7 +109,7 @@ class SimConfig:
     @classmethod
     def from_dict(cls, values: dict[str, Any]) -> SimConfig:
         """Build from a mapping (e.g. a JSON/YAML section); unknown keys raise SimulationError."""
-        known = {f.name for f in dataclasses.fields(cls)} - {"extra"}
+        known = {f.name for f in dataclasses.fields(cls)}
         for key in values:
             if key not in known:
                 raise SimulationError(f"unknown simulator setting (known: {', '.join(sorted(known))})",
@@ -122,7 +121,7 @@ class SimConfig:
         return cls(**data)
 
     def to_dict(self) -> dict[str, Any]:
-        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "extra"}
+        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
         data["play_presses"] = list(self.play_presses)
         data["advance_presses"] = list(self.advance_presses)
         return data

@@ -5,6 +5,14 @@ referee reads the controller's phase, the wheels follow the commands (sub-steps,
 changes, see :mod:`sim.kinematics` / :mod:`sim.contacts`), then the sensors fill the next inputs
 record (:mod:`sim.sensors`) and the referee checks the motion (:mod:`sim.referee`). Robots are
 independent — a robot's results never depend on the batch it ran in.
+
+The kernels are compiled on first use and cached by numba next to the sources (``__pycache__``);
+numba does not notice edits of a kernel *called* from another module, so after editing
+``sim/{kinematics,contacts,sensors,referee}.py`` delete ``sim/__pycache__/*.nbi``/``*.nbc``. Set
+``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (slow, for debugging).
+
+Deviation from a rigid-body model: a collision stops the body's normal motion within the step (no
+penetration); the ``contact_decel_time`` deceleration exists only in the accelerometer reading.
 """
 
 from __future__ import annotations
@@ -19,7 +27,7 @@ from hillclimb.errors import SimulationError
 from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, SimConfig
 from sim.contacts import resolve as resolve_contacts
 from sim.faults import FaultProfile, NoiseSource, resolve
-from sim.interface import INPUTS_DTYPE, empty_inputs
+from sim.interface import empty_inputs
 from sim.kinematics import (
     S_ACCF,
     S_ANCT,
@@ -260,5 +268,3 @@ class Simulator:
 
         return self.state[:, getattr(kinematics, "S_" + name)]
 
-
-__all__ = ["INPUTS_DTYPE", "S_COLL", "S_DIST", "S_CLIMBT", "Simulator", "advance", "initialize"]

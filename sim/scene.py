@@ -181,7 +181,7 @@ def compile_scene(world: World, config: SimConfig) -> Scene:
 
     for solid in world.solids:
         if solid.height > config.body_clearance:
-            polygon(0, [tuple(map(float, p)) for p in solid.footprint])
+            polygon(0, [(float(x), float(y)) for x, y in solid.footprint])
     for box in world.blocks():
         surface = _block_surface(box, faces, ramps)
         corners = box.corners()

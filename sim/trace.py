@@ -120,7 +120,8 @@ class Trace:
             if len(arrays[name]) != n:
                 raise TraceError(f"member {name!r} has {len(arrays[name])} rows, expected {n}", file=path,
                                  field=name)
-        labels = {k: [str(s) for s in arrays.pop(k)] for k in ("state_labels", "fired_labels")}
+        labels: dict[str, Any] = {k: [str(s) for s in arrays.pop(k)]
+                                  for k in ("state_labels", "fired_labels")}
         for name, key in (("state", "state_labels"), ("fired", "fired_labels")):
             if n and (arrays[name].min() < 0 or arrays[name].max() >= len(labels[key])):
                 raise TraceError(f"{name} index outside {key}", file=path, field=name)
@@ -135,6 +136,7 @@ class Recorder:
         self.rows = np.zeros(n, dtype=np.int64)
         self.k = 0
         self._labels: dict[str, int] = {"": 0}
+        self.buf: dict[str, np.ndarray] = {}
         self._alloc(capacity)
 
     def _alloc(self, cap: int) -> None:
@@ -145,7 +147,7 @@ class Recorder:
             "phase": np.zeros((cap, self.n), np.int8), "state": np.zeros((cap, self.n), np.int32),
             "fired": np.zeros((cap, self.n), np.int32),
         }
-        if hasattr(self, "buf"):
+        if self.buf:
             for key, arr in self.buf.items():
                 new[key][: self.k] = arr[: self.k]
         self.buf = new

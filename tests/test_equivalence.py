@@ -62,7 +62,8 @@ def test_bad_case_names_are_clear_errors() -> None:
 def test_sismic_and_c_give_identical_traces(case: EquivalenceCase, max_time: float) -> None:
     report = run_case(case, max_time=max_time)
     assert report.equivalent, report.divergence_text()
-    assert report.ticks == round(max_time / 0.015) or report.outcome != "timeout"
+    # every tick of the mission was compared (a timeout runs to the cap: 15 ms ticks)
+    assert abs(report.ticks - max_time / 0.015) <= 1 or report.outcome != "timeout"
 
 
 def test_trace_properties_hold_on_c_traces() -> None:

@@ -56,7 +56,7 @@ def count(db: Path) -> int:
     try:
         with sqlite3.connect(db, timeout=5) as con:
             return int(con.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
-    except sqlite3.OperationalError:  # not created yet
+    except sqlite3.DatabaseError:  # not created yet, or being created
         return 0
 
 

@@ -3,6 +3,7 @@ export tables, and one clear message with exit status 2 for every bad argument."
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -51,8 +52,8 @@ def test_generate_then_build_the_thesis_controller(tmp_path: Path, cache: Path,
     code, out, err = run(["generate", str(CHART), "-o", str(out_dir), "--param", "N_DIRECTIONS=72"], capsys)
     assert (code, err) == (0, ""), err
     assert (out_dir / "irobotNavigationStatechart.c").is_file() and (out_dir / "navigation.c").is_file()
-    generated = "".join(p.read_text() for p in out_dir.glob("hc_core*"))
-    assert "72" in generated
+    generated = "".join(p.read_text() for p in out_dir.glob("hc_*.[ch]"))
+    assert re.search(r"#define \w*N_DIRECTIONS\W+(INT64_C\()?72\b", generated)  # the override is compiled in
     code, out, err = run(["build", str(out_dir)], capsys)
     assert (code, err) == (0, ""), err
 

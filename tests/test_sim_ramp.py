@@ -138,3 +138,22 @@ def test_collision_deceleration_reads_as_tilt_only_at_50_mm_s(speed: int, reads_
     assert bool(a2.max() >= 0.02) is reads_as_tilt
     # the slowdown from twice the speed (1 m/s²: 0.0104 g²) never reads as tilt
     assert a2[:hit].max() == pytest.approx((1.0 / 9.80665) ** 2, rel=1e-6)
+
+
+def test_a_box_lying_on_the_ramp_blocks_a_robot_on_the_ramp() -> None:
+    from sim.world.model import Box, World
+
+    base = ramp_world()
+    face = base.ramps()[0]
+    centre = face.point(1.4, RAMP_WIDTH / 2) + 0.1 * np.asarray(face.normal)
+    block = Box("support", tuple(float(c) for c in centre), (0.0, 1.0, 0.0), -TILT, (0.3, 0.3, 0.2))
+    world = World(name="ramp+box", arena=base.arena, start=StartPose(*ramp_point(0.6, 0.0), 0.0),
+                  boxes=(*base.boxes, block))
+    res = run(world, script(drive(100)), seconds=15.0)
+    tr = res.trace
+    assert res.outcome == "timeout" and res.collisions == 1
+    assert np.all(tr.pose[:, 4] == 1)
+    assert tr.inputs[-1]["bumpLeft"] == tr.inputs[-1]["bumpRight"] == 1
+    # stopped with the body touching the box's low face at u = 1.4 - 0.15
+    z = tr.pose[-1, 2]
+    assert z / math.sin(TILT) == pytest.approx(1.4 - 0.15 - BODY_RADIUS, abs=1e-6)

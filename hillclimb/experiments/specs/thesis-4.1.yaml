@@ -3,7 +3,7 @@
 name: thesis-4.1
 description: "Thesis Table 4.1: angle size in Navigation and Hill Climb 1 and 3"
 controller:
-  kind: sismic
+  kind: c           # the generated C controller (same trace as sismic, ~5x faster); --controller sismic
 base:
   CELL_SIZE: 350
   DRIVE_SPEED: 40

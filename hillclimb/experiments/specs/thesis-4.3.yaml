@@ -3,7 +3,7 @@
 name: thesis-4.3
 description: "Thesis Table 4.3: drive speed in Navigation and Hill Climb 1 and 3"
 controller:
-  kind: sismic
+  kind: c           # the generated C controller (same trace as sismic, ~5x faster); --controller sismic
 base:
   N_DIRECTIONS: 18
   CELL_SIZE: 350
