@@ -104,23 +104,56 @@ int main(int argc, char **argv)
         }
     }
     t1 = now_ns();
-    qsort(dt, (size_t)(n * rounds), sizeof(long long), cmp);
-    printf("%ld %lld %lld %lld %.1f %lld\n", n * rounds, dt[n * rounds / 2], dt[(n * rounds * 99) / 100],
-           dt[n * rounds - 1], (double)(t1 - t0) / (double)(n * rounds), sum);
+    /* per step the fastest of the rounds (same state, same inputs): preemption and cache noise removed,
+     * so the largest of these is the true worst-case step */
+    for (i = 0; i < n; ++i) {
+        for (r = 1; r < rounds; ++r) {
+            if (dt[r * n + i] < dt[i]) {
+                dt[i] = dt[r * n + i];
+            }
+        }
+    }
+    qsort(dt, (size_t)n, sizeof(long long), cmp);
+    printf("%ld %lld %lld %lld %.1f %lld\n", n, dt[n / 2], dt[(n * 999) / 1000], dt[n - 1],
+           (double)(t1 - t0) / (double)(n * rounds), sum);
     return 0;
 }
 """
 
 
+class Replay:
+    """Plays back recorded wheel speeds and phases: the simulator's own cost on the same mission."""
+
+    def __init__(self, left: np.ndarray, right: np.ndarray, phase: np.ndarray) -> None:
+        self.n, self.k = 1, 0
+        self.left, self.right, self.phase = left, right, phase
+
+    def step(self, inputs: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        k = min(self.k, len(self.left) - 1)
+        self.k += 1
+        return self.left[k:k + 1], self.right[k:k + 1]
+
+    def phases(self) -> np.ndarray:
+        return self.phase[max(min(self.k, len(self.phase)) - 1, 0):][:1]
+
+    def states(self) -> list[str]:
+        return [""]
+
+    def fired(self) -> list[str]:
+        return [""]
+
+
 def record_inputs(world_name: str, *, params: dict[str, str],
-                  max_time: float) -> tuple[np.ndarray, float, str]:
-    """A sismic mission's inputs (the C harness replays them), its wall time and its outcome."""
+                  max_time: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float, str]:
+    """A sismic mission: inputs (the C harness replays them), wheel speeds, phases, wall time, outcome."""
     ctl = SismicController(1, params=params)
     start = time.perf_counter()
     result = run_missions(load_world(world_name), ctl, seeds=[1], config=SimConfig(play_presses=(0.5,)),
                           max_time=max_time, record=True)[0]
     assert result.trace is not None
-    return result.trace.inputs, time.perf_counter() - start, result.outcome
+    wall = time.perf_counter() - start
+    trace = result.trace
+    return trace.inputs, trace.left, trace.right, trace.phase, wall, result.outcome
 
 
 def c_step_cost(inputs: np.ndarray, *, params: dict[str, str], work: Path) -> list[str]:
@@ -138,10 +171,11 @@ def c_step_cost(inputs: np.ndarray, *, params: dict[str, str], work: Path) -> li
     cmd = ["gcc", *WARNINGS, "-O2", f"-I{src}", f"-I{src / 'lab'}", str(harness), *sources, "-lm",
            "-o", str(exe)]
     subprocess.run(cmd, check=True)
-    steps, median, p99, worst, mean, _ = subprocess.run([str(exe), str(data), "5"], check=True,
+    steps, median, p999, worst, mean, _ = subprocess.run([str(exe), str(data), "5"], check=True,
                                                          capture_output=True, text=True).stdout.split()
-    return [f"C step cost over {steps} recorded steps (N_DIRECTIONS=72): median {median} ns, p99 {p99} ns, "
-            f"worst {worst} ns, mean {float(mean):.0f} ns (untimed loop)   goal: median <= 1000 ns"]
+    return [f"C step cost over {steps} recorded steps (N_DIRECTIONS=72, fastest of 5 replays per step): "
+            f"median {median} ns, p99.9 {p999} ns, worst {worst} ns; mean {float(mean):.0f} ns in an untimed "
+            f"loop   goal: median <= 1000 ns"]
 
 
 def main() -> None:
@@ -153,7 +187,8 @@ def main() -> None:
     params = {"N_DIRECTIONS": "72"}
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
-        inputs, sismic_wall, outcome = record_inputs(args.world, params=params, max_time=args.time)
+        inputs, left, right, phase, sismic_wall, outcome = record_inputs(args.world, params=params,
+                                                                         max_time=args.time)
         for line in c_step_cost(inputs, params=params, work=work):
             print(line)
 
@@ -165,13 +200,22 @@ def main() -> None:
         print(f"static memory: hc_controller_size() = {lib.hc_controller_size()} bytes per controller; "
               f"size {so.name}: {size_out[-1].split()[:4]} (text data bss dec)")
 
+        world = load_world(args.world)
+        config = SimConfig(play_presses=(0.5,))
         start = time.perf_counter()
-        c_result = run_missions(load_world(args.world), ctl, seeds=[1], config=SimConfig(play_presses=(0.5,)),
-                                max_time=args.time)[0]
+        c_result = run_missions(world, ctl, seeds=[1], config=config, max_time=args.time)[0]
         c_wall = time.perf_counter() - start
-        print(f"closed-loop mission ({args.world}, {args.time:g} s simulated, {len(inputs)} ticks): "
-              f"sismic {sismic_wall:.2f} s ({outcome}), C {c_wall:.3f} s ({c_result.outcome}): "
-              f"{sismic_wall / c_wall:.0f}x faster   goal: >= 50x")
+        start = time.perf_counter()
+        run_missions(world, Replay(left, right, phase), seeds=[1], config=config, max_time=args.time)
+        sim_wall = time.perf_counter() - start
+        print(f"closed-loop mission ({args.world}, {len(inputs)} ticks, outcome sismic {outcome} / C "
+              f"{c_result.outcome}): sismic {sismic_wall:.2f} s, C {c_wall:.3f} s = "
+              f"{sismic_wall / c_wall:.1f}x faster (goal >= 50x); the simulator alone (replaying the "
+              f"wheel speeds) takes {sim_wall:.3f} s of that")
+        ctl_s = max(sismic_wall - sim_wall, 1e-9)
+        ctl_c = max(c_wall - sim_wall, 1e-9)
+        print(f"  controller share of the mission: sismic {ctl_s:.2f} s, C {ctl_c:.3f} s "
+              f"(incl. Python-side stream encoding) = {ctl_s / ctl_c:.0f}x")
 
         n = args.robots
         batch = CController(n, library=Path(so), via_stream=False)
@@ -187,12 +231,21 @@ def main() -> None:
 
         batch = from_chart(None, n=n, params=params, via_stream=False)
         start = time.perf_counter()
-        results = run_missions(load_world(args.world), batch, seeds=list(range(1, n + 1)),
-                               config=SimConfig(play_presses=(0.5,)), max_time=min(args.time, 120.0))
+        results = run_missions(world, batch, seeds=list(range(1, n + 1)),
+                               config=config, max_time=min(args.time, 120.0))
         wall = time.perf_counter() - start
         robot_ticks = sum(r.ticks for r in results)
+        c_rate = robot_ticks / wall
         print(f"simulator + C in closed loop: {n} robots, {robot_ticks} robot-ticks in {wall:.2f} s = "
-              f"{robot_ticks / wall:,.0f} robot-ticks/s   goal: >= 300,000")
+              f"{c_rate:,.0f} robot-ticks/s   goal: >= 300,000")
+        m = 8
+        sismic = SismicController(m, params=params)
+        start = time.perf_counter()
+        results = run_missions(world, sismic, seeds=list(range(1, m + 1)), config=config, max_time=60.0)
+        wall = time.perf_counter() - start
+        s_rate = sum(r.ticks for r in results) / wall
+        print(f"simulator + sismic in closed loop: {m} robots, {s_rate:,.0f} robot-ticks/s; "
+              f"batched C is {c_rate / s_rate:.0f}x faster")
 
 
 if __name__ == "__main__":

@@ -115,8 +115,16 @@ class Translator:
     :param file: YAML file; :param line: YAML line of the code's first line.
     """
 
-    def __init__(self, scope: NameScope, *, element: str, role: str, file: str, line: int,
-                 source_state: str | None = None) -> None:
+    def __init__(
+        self,
+        scope: NameScope,
+        *,
+        element: str,
+        role: str,
+        file: str,
+        line: int,
+        source_state: str | None = None,
+    ) -> None:
         self.scope, self.element, self.role = scope, element, role
         self.file, self.line, self.source_state = file, line, source_state
 
@@ -127,19 +135,22 @@ class Translator:
     # -- entry points ------------------------------------------------------------------------------
     def guard(self, code: str) -> str:
         """C condition of a guard expression."""
-        return self.truth(self._parse(code, "eval").body).code
+        tree = self._parse(code, "eval")
+        assert isinstance(tree, ast.Expression)
+        return self.truth(tree.body).code
 
     def statements(self, code: str, *, indent: str = "    ") -> list[str]:
         """C statement lines of an action."""
         tree = self._parse(code, "exec")
+        assert isinstance(tree, ast.Module)
         out: list[str] = []
         for stmt in tree.body:
             out += self.statement(stmt, indent)
         return out
 
-    def _parse(self, code: str, mode: str) -> ast.Module | ast.Expression:
+    def _parse(self, code: str, mode: str) -> ast.mod:
         try:
-            return ast.parse(code.strip(), mode=mode)  # type: ignore[return-value]
+            return ast.parse(code.strip(), mode=mode)
         except SyntaxError as exc:
             raise self.fail(None, f"invalid Python ({exc.msg})") from None
 
@@ -148,8 +159,9 @@ class Translator:
         if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
             return [indent + self.assign(node.targets[0], self.expr(node.value), node)]
         if isinstance(node, ast.AugAssign) and isinstance(node.target, ast.Name):
-            value = self.binop(node.op, self.name(ast.Name(node.target.id, lineno=node.lineno)),
-                               self.expr(node.value), node)
+            value = self.binop(
+                node.op, self.name(ast.Name(node.target.id, lineno=node.lineno)), self.expr(node.value), node
+            )
             return [indent + self.assign(node.target, value, node)]
         if isinstance(node, ast.If):
             lines = [f"{indent}if ({self.truth(node.test).code}) {{"]
@@ -181,15 +193,21 @@ class Translator:
             raise self.fail(node, f"{target.id} cannot be assigned")
         lvalue, ttype, _ = entry
         if _RANK[value.type] > _RANK[ttype]:
-            raise self.fail(node, f"assigns a {value.type} expression to {ttype} {target.id}: in Python the "
-                                  f"variable would become a {value.type}, a typed C variable cannot "
-                                  "(declare it float, or convert with math.floor/math.ceil)")
+            raise self.fail(
+                node,
+                f"assigns a {value.type} expression to {ttype} {target.id}: in Python the "
+                f"variable would become a {value.type}, a typed C variable cannot "
+                "(declare it float, or convert with math.floor/math.ceil)",
+            )
         code = value.code if value.type == ttype else f"({C_TYPES[ttype]})({value.code})"
         return f"{lvalue} = {code};"
 
     def send(self, call: ast.Call) -> str:
         arg = call.args[0] if len(call.args) == 1 else None
-        if not (isinstance(arg, ast.Constant) and isinstance(arg.value, str)) or arg.value not in self.scope.events:
+        if (
+            not (isinstance(arg, ast.Constant) and isinstance(arg.value, str))
+            or arg.value not in self.scope.events
+        ):
             raise self.fail(call, "send() needs one event name of the chart")
         return f"hc_send(c, {self.scope.events[arg.value]})"
 
@@ -253,13 +271,19 @@ class Translator:
             return CExpr(f"({lcode} / {right.code})", "float", pure=pure)
         rtype = arith(left.type, right.type)
         if isinstance(op, (ast.FloorDiv, ast.Mod)):
-            helper = ("hc_floordiv_" if isinstance(op, ast.FloorDiv) else "hc_mod_") + ("d" if rtype == "float" else "i")
+            helper = ("hc_floordiv_" if isinstance(op, ast.FloorDiv) else "hc_mod_") + (
+                "d" if rtype == "float" else "i"
+            )
             return CExpr(f"{helper}({left.code}, {right.code})", rtype, pure=pure)
         symbol = _ARITH.get(type(op))
         if symbol is None:
             raise self.fail(node, f"operator {type(op).__name__} cannot be translated to C")
         lcode = left.code
-        if rtype == "int" and not (left.wide and left.type == "int") and not (right.wide and right.type == "int"):
+        if (
+            rtype == "int"
+            and not (left.wide and left.type == "int")
+            and not (right.wide and right.type == "int")
+        ):
             lcode = f"(int64_t){lcode}"  # 64-bit arithmetic like Python's unbounded ints
         return CExpr(f"({lcode} {symbol} {right.code})", rtype, pure=pure)
 
@@ -268,20 +292,29 @@ class Translator:
         if all(p.type == "bool" for p in parts):
             return self.truth(node)
         if not all(p.pure for p in parts[:-1]):
-            raise self.fail(node, "and/or used as a value evaluates its operands twice in C; "
-                                  "operands with navigation side effects are not allowed there")
+            raise self.fail(
+                node,
+                "and/or used as a value evaluates its operands twice in C; "
+                "operands with navigation side effects are not allowed there",
+            )
         rtype = join(*(p.type for p in parts))
         code = parts[-1].code
         for part in reversed(parts[:-1]):  # a and b -> b if a else a; a or b -> a if a else b
-            code = (f"({part.code} ? {code} : {part.code})" if isinstance(node.op, ast.And)
-                    else f"({part.code} ? {part.code} : {code})")
+            code = (
+                f"({part.code} ? {code} : {part.code})"
+                if isinstance(node.op, ast.And)
+                else f"({part.code} ? {part.code} : {code})"
+            )
         return CExpr(code, rtype, pure=all(p.pure for p in parts))
 
     def _Compare(self, node: ast.Compare) -> CExpr:  # noqa: N802
         operands = [self.expr(node.left)] + [self.expr(c) for c in node.comparators]
         if len(operands) > 2 and not all(o.pure for o in operands[1:-1]):
-            raise self.fail(node, "a chained comparison evaluates its middle operands twice in C; "
-                                  "they must not call navigation functions with side effects")
+            raise self.fail(
+                node,
+                "a chained comparison evaluates its middle operands twice in C; "
+                "they must not call navigation functions with side effects",
+            )
         parts = []
         for op, a, b in zip(node.ops, operands, operands[1:], strict=False):
             symbol = _CMP.get(type(op))
@@ -293,8 +326,12 @@ class Translator:
 
     def _IfExp(self, node: ast.IfExp) -> CExpr:  # noqa: N802
         test, body, orelse = self.truth(node.test), self.expr(node.body), self.expr(node.orelse)
-        return CExpr(f"({test.code} ? {body.code} : {orelse.code})", join(body.type, orelse.type),
-                     body.wide and orelse.wide, test.pure and body.pure and orelse.pure)
+        return CExpr(
+            f"({test.code} ? {body.code} : {orelse.code})",
+            join(body.type, orelse.type),
+            body.wide and orelse.wide,
+            test.pure and body.pure and orelse.pure,
+        )
 
     def _Call(self, node: ast.Call) -> CExpr:  # noqa: N802
         func = node.func
@@ -307,32 +344,36 @@ class Translator:
         name = func.id
         if name == "active":
             arg = node.args[0] if len(node.args) == 1 else None
-            if not (isinstance(arg, ast.Constant) and arg.value in self.scope.states):
+            named = isinstance(arg, ast.Constant) and isinstance(arg.value, str)
+            if not (named and arg.value in self.scope.states):  # type: ignore[union-attr]
                 raise self.fail(node, "active() needs one state name of the chart")
-            return CExpr(f"c->active[{self.scope.states[arg.value]}]", "bool", wide=False)
+            return CExpr(f"c->active[{self.scope.states[arg.value]}]", "bool", wide=False)  # type: ignore[union-attr]
         if name in ("after", "idle"):
             if self.role != "guard" or self.source_state is None or len(node.args) != 1:
                 raise self.fail(node, f"{name}(seconds) is only available in transition guards")
             seconds = self.expr(node.args[0])
             table = "entry_time" if name == "after" else "idle_time"
             # sismic: time - seconds >= entry_time[source] (the same double arithmetic)
-            return CExpr(f"((c->time - {seconds.code}) >= c->{table}[{self.source_state}])", "bool",
-                         wide=False, pure=seconds.pure)
+            return CExpr(
+                f"((c->time - {seconds.code}) >= c->{table}[{self.source_state}])",
+                "bool",
+                wide=False,
+                pure=seconds.pure,
+            )
         if name == "send":
             raise self.fail(node, "send() is a statement, its value (None) cannot be used")
         args = [self.expr(a) for a in node.args]
         pure = all(a.pure for a in args)
         if name == "abs" and len(args) == 1:
-            arg = args[0]
-            if arg.type == "float":
-                return CExpr(f"fabs({arg.code})", "float", pure=pure)
-            return CExpr(f"hc_abs_i({arg.code})", "int", pure=pure)
+            if args[0].type == "float":
+                return CExpr(f"fabs({args[0].code})", "float", pure=pure)
+            return CExpr(f"hc_abs_i({args[0].code})", "int", pure=pure)
         if name in ("min", "max") and len(args) >= 2:
             rtype: CType = "float" if any(a.type == "float" for a in args) else "int"
             helper = f"hc_{name}_{'d' if rtype == 'float' else 'i'}"
             code = args[0].code
-            for arg in args[1:]:  # Python keeps the first extreme: min(a, b) = b if b < a else a
-                code = f"{helper}({code}, {arg.code})"
+            for more in args[1:]:  # Python keeps the first extreme: min(a, b) = b if b < a else a
+                code = f"{helper}({code}, {more.code})"
             return CExpr(code, rtype, pure=pure)
         if name in self.scope.navigation:
             prefix, rtype, nav_pure = self.scope.navigation[name]
@@ -355,6 +396,9 @@ class Translator:
             factor = "HC_DEG_TO_RAD" if fn == "radians" else "HC_RAD_TO_DEG"
             return CExpr(f"((double){args[0].code} * {factor})", "float", pure=pure)
         if fn == "hypot":
-            raise self.fail(node, "math.hypot is computed by CPython's own algorithm, which differs from "
-                                  "libm's hypot in the last bit; write math.sqrt(x * x + y * y)")
+            raise self.fail(
+                node,
+                "math.hypot is computed by CPython's own algorithm, which differs from "
+                "libm's hypot in the last bit; write math.sqrt(x * x + y * y)",
+            )
         raise self.fail(node, f"math.{fn} with {len(args)} argument(s) cannot be translated to C")

@@ -23,13 +23,13 @@ from __future__ import annotations
 
 import math
 import os
-import re
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from generator.c_expressions import C_TYPES, CType, NameScope, Translator, float_literal
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
+from generator.c_names import c_string, comment, identifier
 from hillclimb.errors import GenerationError
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, StateModel, TransitionModel
@@ -41,15 +41,14 @@ DEFAULT_CONTROL_PERIOD = 0.015
 EVENT_QUEUE_SIZE = 16
 #: conventional state names of the referee's phases (chart convention 6).
 CLIMB_STATE, DONE_STATE = "Climb", "Done"
-_KINDS = {"basic": "HC_BASIC", "compound": "HC_COMPOUND", "orthogonal": "HC_ORTHOGONAL", "final": "HC_FINAL",
-          "shallow_history": "HC_SHALLOW_HISTORY", "deep_history": "HC_DEEP_HISTORY"}
-#: names that would clash with C keywords or with macros of the headers the core includes.
-_RESERVED = frozenset(
-    "auto break case char const continue default do double else enum extern float for goto if inline int "
-    "long register restrict return short signed sizeof static struct switch typedef union unsigned void "
-    "volatile while bool true false errno assert NULL EOF offsetof isnan isinf isfinite signbit "
-    "fpclassify HUGE_VAL INFINITY NAN c in out v".split()
-)
+_KINDS = {
+    "basic": "HC_BASIC",
+    "compound": "HC_COMPOUND",
+    "orthogonal": "HC_ORTHOGONAL",
+    "final": "HC_FINAL",
+    "shallow_history": "HC_SHALLOW_HISTORY",
+    "deep_history": "HC_DEEP_HISTORY",
+}
 #: navigation function → (C function, extra leading arguments) of generator/c/navigation.h.
 NAVIGATION_C: Mapping[str, tuple[str, str]] = {
     "mark_track": ("hc_nav_mark_track", "&(c)->nav, (c)->grid"),
@@ -64,39 +63,14 @@ NAVIGATION_C: Mapping[str, tuple[str, str]] = {
 }
 _IMPURE_NAVIGATION = frozenset({"mark_track", "mark_obstacle"})
 #: chart parameters hc_nav_setup() is bound to (runtime.navigation.BOUND_PARAMETERS), in its order.
-NAVIGATION_PARAMETERS = ("GRID_CELLS", "CELL_SIZE", "N_DIRECTIONS", "SEARCH_DISTANCE", "OBSTACLE_DISTANCE",
-                         "HILL_THRESHOLD")
-
-
-def identifier(name: str, taken: set[str], *, prefix: str = "") -> str:
-    """A valid C identifier for ``name``, unique within ``taken`` (which it joins)."""
-    base = prefix + (re.sub(r"_+", "_", re.sub(r"[^0-9A-Za-z_]", "_", name)).strip("_") or "x")
-    if base[0].isdigit() or base in _RESERVED:
-        base = base + "_" if not base[0].isdigit() else "n" + base
-    out, k = base, 2
-    while out in taken:
-        out, k = f"{base}_{k}", k + 1
-    taken.add(out)
-    return out
-
-
-def c_string(text: str) -> str:
-    """``text`` as a C string literal (UTF-8; quotes, backslashes, ``?`` and non-ASCII escaped)."""
-    out = []
-    for byte in text.encode("utf-8"):
-        ch = chr(byte)
-        if ch in '"\\?':
-            out.append("\\" + ch)
-        elif 32 <= byte < 127:
-            out.append(ch)
-        else:
-            out.append(f"\\{byte:03o}")
-    return '"' + "".join(out) + '"'
-
-
-def comment(text: str) -> str:
-    """``text`` safe inside a ``/* */`` comment."""
-    return text.replace("*/", "* /").replace("/*", "/ *").replace("\n", " ")
+NAVIGATION_PARAMETERS = (
+    "GRID_CELLS",
+    "CELL_SIZE",
+    "N_DIRECTIONS",
+    "SEARCH_DISTANCE",
+    "OBSTACLE_DISTANCE",
+    "HILL_THRESHOLD",
+)
 
 
 def tick_events(model: ChartModel, record: Mapping[str, Any]) -> list[str]:
@@ -147,47 +121,81 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     depth = {n: sc.depth_for(n) for n in names}
     for s in model.states.values():
         if s.is_history and s.memory is None:
-            raise GenerationError(f"state {s.name}: a history state needs 'memory: <state>' (sismic 1.6.14 fails "
-                                  "when it is entered before its parent was ever exited)", file=s.file, line=s.line)
+            raise GenerationError(
+                f"state {s.name}: a history state needs 'memory: <state>' (sismic 1.6.14 fails "
+                "when it is entered before its parent was ever exited)",
+                file=s.file,
+                line=s.line,
+            )
     leaves = _max_leaves(model, model.root)
     if leaves > HC_MAX_ACTIVE:
-        raise GenerationError(f"up to {leaves} leaf states can be active at once; hc_outputs_t reports at most "
-                              f"{HC_MAX_ACTIVE} (HC_MAX_ACTIVE)", file=model.source)
+        raise GenerationError(
+            f"up to {leaves} leaf states can be active at once; hc_outputs_t reports at most "
+            f"{HC_MAX_ACTIVE} (HC_MAX_ACTIVE)",
+            file=model.source,
+        )
     if leaves > HC_MAX_FIRED:
-        raise GenerationError(f"up to {leaves} transitions can fire at once; at most {HC_MAX_FIRED}",
-                              file=model.source)
+        raise GenerationError(
+            f"up to {leaves} transitions can fire at once; at most {HC_MAX_FIRED}", file=model.source
+        )
 
     events = sorted(model.events)
     ev_taken: set[str] = set()
     event_ids = {e: identifier(e, ev_taken, prefix="HC_EV_") for e in events}
     for e in events:
         if e in INPUTS and INPUTS[e].type != "bool":
-            raise GenerationError(f"event {e!r} is named like the {INPUTS[e].type} input {e}; only bool inputs "
-                                  "arrive as events", file=model.source, field=e)
+            raise GenerationError(
+                f"event {e!r} is named like the {INPUTS[e].type} input {e}; only bool inputs "
+                "arrive as events",
+                file=model.source,
+                field=e,
+            )
 
     scope, variables, parameters = _names(model, enum, event_ids)
     navigation = _navigation(model, {n: e[0] for n, e in scope.names.items()})
 
     def translator(element: str, role: str, file: str, line: int, source: str | None = None) -> Translator:
-        return Translator(scope, element=element, role=role, file=file, line=line,
-                          source_state=None if source is None else enum[source])
+        return Translator(
+            scope,
+            element=element,
+            role=role,
+            file=file,
+            line=line,
+            source_state=None if source is None else enum[source],
+        )
 
     states = []
     for n in names:
         s = model.states[n]
-        states.append(dict(
-            name=n, enum=enum[n], id=ids[n], string=c_string(n), kind=_KINDS[s.kind], where=_where(model, s.file, s.line),
-            parent=enum[s.parent] if s.parent else "-1", depth=depth[n],
-            children=[enum[k] for k in s.children],
-            initial=enum[s.initial] if s.initial else None,
-            memory=enum[s.memory] if s.memory else None,
-            history=[dict(id=enum[k], deep=model.states[k].kind == "deep_history")
-                     for k in s.children if model.states[k].is_history],
-            descendants=[enum[d] for d in model.descendants(n)],
-            parallel=[enum[k] for k in sorted(s.children)] if s.kind == "orthogonal" else [],
-            entry=_code(translator(f"state {n}", "on entry", s.file, s.code_lines.get("entry", s.line)), s.on_entry),
-            exit=_code(translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)), s.on_exit),
-        ))
+        states.append(
+            dict(
+                name=n,
+                enum=enum[n],
+                id=ids[n],
+                string=c_string(n),
+                kind=_KINDS[s.kind],
+                where=_where(model, s.file, s.line),
+                parent=enum[s.parent] if s.parent else "-1",
+                depth=depth[n],
+                children=[enum[k] for k in s.children],
+                initial=enum[s.initial] if s.initial else None,
+                memory=enum[s.memory] if s.memory else None,
+                history=[
+                    dict(id=enum[k], deep=model.states[k].kind == "deep_history")
+                    for k in s.children
+                    if model.states[k].is_history
+                ],
+                descendants=[enum[d] for d in model.descendants(n)],
+                parallel=[enum[k] for k in sorted(s.children)] if s.kind == "orthogonal" else [],
+                entry=_code(
+                    translator(f"state {n}", "on entry", s.file, s.code_lines.get("entry", s.line)),
+                    s.on_entry,
+                ),
+                exit=_code(
+                    translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)), s.on_exit
+                ),
+            )
+        )
     transitions = [_transition(model, sc, t, enum, event_ids, translator) for t in model.transitions]
     by_source: dict[str, list[dict[str, Any]]] = {}
     for t, ctx in zip(model.transitions, transitions, strict=True):
@@ -195,24 +203,36 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     selectors = [_selector(model.states[n], by_source[n], enum, event_ids) for n in names if n in by_source]
 
     return dict(
-        chart=model.name, source=Path(model.source).name, description=comment(model.description),
-        control_period=float_literal(control_period), queue_size=EVENT_QUEUE_SIZE,
-        states=states, root=enum[model.root], transitions=transitions, selectors=selectors,
+        chart=model.name,
+        source=Path(model.source).name,
+        description=comment(model.description),
+        control_period=float_literal(control_period),
+        queue_size=EVENT_QUEUE_SIZE,
+        states=states,
+        root=enum[model.root],
+        transitions=transitions,
+        selectors=selectors,
         select_order=[enum[n] for n in sorted(by_source, key=lambda n: (-depth[n], n))],
         stabilize_order=[enum[n] for n in sorted(names, key=lambda n: (-depth[n], n))],
         entry_order=[enum[n] for n in sorted(names, key=lambda n: (depth[n], n))],
         name_order=[enum[n] for n in sorted(names) if not model.states[n].is_history],
         events=[dict(name=e, id=event_ids[e], string=c_string(e)) for e in events],
         input_events=[dict(field=e, id=event_ids[e]) for e in INPUTS if e in model.events],
-        variables=variables, parameters=parameters, navigation=navigation,
-        left=variables[0]["member"], right=variables[1]["member"],
-        climb=enum.get(CLIMB_STATE), done=enum.get(DONE_STATE),
+        variables=variables,
+        parameters=parameters,
+        navigation=navigation,
+        left=variables[0]["member"],
+        right=variables[1]["member"],
+        climb=enum.get(CLIMB_STATE),
+        done=enum.get(DONE_STATE),
         has_history=any(s.is_history for s in model.states.values()),
         has_deep_history=any(s.kind == "deep_history" for s in model.states.values()),
     )
 
 
-def _names(model: ChartModel, enum: Mapping[str, str], event_ids: Mapping[str, str]) -> tuple[NameScope, list, list]:
+def _names(
+    model: ChartModel, enum: Mapping[str, str], event_ids: Mapping[str, str]
+) -> tuple[NameScope, list, list]:
     """Name scope of the chart's code, the variables (struct members) and parameters (macros)."""
     names: dict[str, tuple[str, CType, bool]] = {}
     member_taken: set[str] = set()
@@ -222,22 +242,47 @@ def _names(model: ChartModel, enum: Mapping[str, str], event_ids: Mapping[str, s
     for out in OUTPUTS.values():  # outputs are context variables of sismic, 0 until an entry sets them
         member = identifier(out.name, member_taken)
         names[out.name] = (f"c->v.{member}", out.type, True)
-        variables.append(dict(name=out.name, member=member, ctype=C_TYPES[out.type], type=out.type,
-                              init="INT64_C(0)", comment="output, mm/s (Moore: set on entry)"))
+        variables.append(
+            dict(
+                name=out.name,
+                member=member,
+                ctype=C_TYPES[out.type],
+                type=out.type,
+                init="INT64_C(0)",
+                comment="output, mm/s (Moore: set on entry)",
+            )
+        )
     for decl in model.declarations.values():
         if decl.name in OUTPUTS:
-            raise GenerationError(f"declaration {decl.name} shadows an output", file=decl.file, line=decl.line)
+            raise GenerationError(
+                f"declaration {decl.name} shadows an output", file=decl.file, line=decl.line
+            )
         init = _value_literal(decl.value, decl.type, name=decl.name, model=model)
         if decl.kind == "parameter":
             macro = identifier(decl.name, macro_taken, prefix="PARAM_")
             names[decl.name] = (macro, decl.type, False)
-            parameters.append(dict(name=decl.name, macro=macro, value=f"({init})", type=decl.type,
-                                   comment=comment(f"{decl.type} {decl.comment}".strip())))
+            parameters.append(
+                dict(
+                    name=decl.name,
+                    macro=macro,
+                    value=f"({init})",
+                    type=decl.type,
+                    comment=comment(f"{decl.type} {decl.comment}".strip()),
+                )
+            )
         else:
             member = identifier(decl.name, member_taken)
             names[decl.name] = (f"c->v.{member}", decl.type, True)
-            variables.append(dict(name=decl.name, member=member, ctype=C_TYPES[decl.type], type=decl.type,
-                                  init=init, comment=comment(decl.comment)))
+            variables.append(
+                dict(
+                    name=decl.name,
+                    member=member,
+                    ctype=C_TYPES[decl.type],
+                    type=decl.type,
+                    init=init,
+                    comment=comment(decl.comment),
+                )
+            )
     for name, spec in INPUTS.items():
         if name in names:
             continue
@@ -254,8 +299,11 @@ def _names(model: ChartModel, enum: Mapping[str, str], event_ids: Mapping[str, s
     nav: dict[str, tuple[str, CType, bool]] = {}
     for fn in model.navigation_used:
         if fn not in NAVIGATION_C or fn not in NAVIGATION_FUNCTIONS:
-            raise GenerationError(f"navigation function {fn}() has no C port in generator/c/navigation.h",
-                                  file=model.source, field=fn)
+            raise GenerationError(
+                f"navigation function {fn}() has no C port in generator/c/navigation.h",
+                file=model.source,
+                field=fn,
+            )
         sig = NAVIGATION_FUNCTIONS[fn]
         nav[fn] = (f"HC_CHART_{fn}", sig.returns, fn not in _IMPURE_NAVIGATION)  # type: ignore[assignment]
     scope = NameScope(names=names, states=dict(enum), events=dict(event_ids), navigation=nav)
@@ -270,13 +318,20 @@ def _navigation(model: ChartModel, macros: Mapping[str, str]) -> dict[str, Any] 
     for name in NAVIGATION_PARAMETERS:
         decl = model.declarations.get(name)
         if decl is None or decl.kind != "parameter" or decl.type == "bool":
-            raise GenerationError(f"the navigation functions need parameter {name} declared in the preamble",
-                                  file=model.source, field=name)
+            raise GenerationError(
+                f"the navigation functions need parameter {name} declared in the preamble",
+                file=model.source,
+                field=name,
+            )
         bound[name] = decl.value
-    cells = int(bound["GRID_CELLS"])  # type: ignore[call-overload]
-    if not 1 <= cells <= 16384 or not float(bound["CELL_SIZE"]) > 0 or int(bound["N_DIRECTIONS"]) < 2:  # type: ignore[arg-type, call-overload]
-        raise GenerationError(f"navigation parameters out of range (GRID_CELLS {cells} in [1, 16384], CELL_SIZE "
-                              "> 0, N_DIRECTIONS >= 2)", file=model.source, field="GRID_CELLS")
+    cells = int(bound["GRID_CELLS"])
+    if not 1 <= cells <= 16384 or not float(bound["CELL_SIZE"]) > 0 or int(bound["N_DIRECTIONS"]) < 2:
+        raise GenerationError(
+            f"navigation parameters out of range (GRID_CELLS {cells} in [1, 16384], CELL_SIZE "
+            "> 0, N_DIRECTIONS >= 2)",
+            file=model.source,
+            field="GRID_CELLS",
+        )
     from runtime.navigation import NAVIGATION_FUNCTIONS
 
     calls = []
@@ -285,8 +340,14 @@ def _navigation(model: ChartModel, macros: Mapping[str, str]) -> dict[str, Any] 
         args = [a for a, _t in NAVIGATION_FUNCTIONS[fn].args]
         params = ", ".join(["c", *args])
         inner = ", ".join([lead, *(f"({a})" for a in args)] if lead else [f"({a})" for a in args])
-        calls.append(dict(name=fn, macro=f"HC_CHART_{fn}({params})", body=f"{cfn}({inner})",
-                          doc=comment(NAVIGATION_FUNCTIONS[fn].doc)))
+        calls.append(
+            dict(
+                name=fn,
+                macro=f"HC_CHART_{fn}({params})",
+                body=f"{cfn}({inner})",
+                doc=comment(NAVIGATION_FUNCTIONS[fn].doc),
+            )
+        )
     casts = ("int32_t", "double", "int32_t", "double", "double", "double")  # hc_nav_setup's parameter types
     setup = ", ".join(f"({t}){macros[n]}" for t, n in zip(casts, NAVIGATION_PARAMETERS, strict=True))
     return dict(cells=cells, calls=calls, setup=setup)
@@ -296,8 +357,14 @@ def _code(translator: Translator, code: str | None) -> list[str]:
     return translator.statements(code) if code else []
 
 
-def _transition(model: ChartModel, sc: Any, t: TransitionModel, enum: Mapping[str, str],
-                event_ids: Mapping[str, str], translator: Any) -> dict[str, Any]:
+def _transition(
+    model: ChartModel,
+    sc: Any,
+    t: TransitionModel,
+    enum: Mapping[str, str],
+    event_ids: Mapping[str, str],
+    translator: Any,
+) -> dict[str, Any]:
     exits: list[str] = []
     enters: list[str] = []
     if t.target is not None:  # sismic's _create_steps, with sismic's own tree functions
@@ -318,25 +385,38 @@ def _transition(model: ChartModel, sc: Any, t: TransitionModel, enum: Mapping[st
     guard_line = t.code_lines.get("guard", t.line)
     action_line = t.code_lines.get("action", t.line)
     return dict(
-        id=t.index, label=comment(f"{t.label}" + (f" on {t.event}" if t.event else "")), string=c_string(t.label),
-        where=_where(model, t.file, t.line), source=enum[t.source], target=enum[t.target] if t.target else "-1",
-        event=event_ids[t.event] if t.event else "HC_NO_EVENT", priority=t.priority,
+        id=t.index,
+        label=comment(f"{t.label}" + (f" on {t.event}" if t.event else "")),
+        string=c_string(t.label),
+        where=_where(model, t.file, t.line),
+        source=enum[t.source],
+        target=enum[t.target] if t.target else "-1",
+        event=event_ids[t.event] if t.event else "HC_NO_EVENT",
+        priority=t.priority,
         guard=translator(what, "guard", t.file, guard_line, t.source).guard(t.guard) if t.guard else None,
         action=_code(translator(what, "action", t.file, action_line, t.source), t.action),
-        exits=exits, enters=enters,
+        exits=exits,
+        enters=enters,
     )
 
 
-def _selector(state: StateModel, transitions: list[dict[str, Any]], enum: Mapping[str, str],
-              event_ids: Mapping[str, str]) -> dict[str, Any]:
+def _selector(
+    state: StateModel,
+    transitions: list[dict[str, Any]],
+    enum: Mapping[str, str],
+    event_ids: Mapping[str, str],
+) -> dict[str, Any]:
     """Per-state selection function: groups by event (eventless first), then priority classes (high first)."""
     groups = []
     for event in ["HC_NO_EVENT", *sorted({t["event"] for t in transitions} - {"HC_NO_EVENT"})]:
         members = [t for t in transitions if t["event"] == event]
         if not members:
             continue
-        classes = [[t for t in members if t["priority"] == p] for p in sorted({t["priority"] for t in members},
-                                                                              reverse=True)]
+        classes = [
+            [t for t in members if t["priority"] == p]
+            for p in sorted({t["priority"] for t in members}, reverse=True)
+        ]
         groups.append(dict(event=event, classes=classes))
-    return dict(state=state.name, enum=enum[state.name], function=f"transitions_{enum[state.name][5:]}",
-                groups=groups)
+    return dict(
+        state=state.name, enum=enum[state.name], function=f"transitions_{enum[state.name][5:]}", groups=groups
+    )

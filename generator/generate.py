@@ -76,8 +76,11 @@ def generate(
     """
     if isinstance(chart_path_or_model, ChartModel):
         if params:
-            raise GenerationError("params are applied when loading a chart; pass a path, or load the model "
-                                  "with load_chart(path, params=...)", field="params")
+            raise GenerationError(
+                "params are applied when loading a chart; pass a path, or load the model "
+                "with load_chart(path, params=...)",
+                field="params",
+            )
         model = chart_path_or_model
     else:
         model = load_chart(chart_path_or_model, params=params)
@@ -95,5 +98,7 @@ def generate(
         assemble(out, out)
         write_makefile(out)
     except OSError as exc:
-        raise GenerationError(f"cannot write the generated controller: {exc.strerror or exc}", file=out) from None
+        raise GenerationError(
+            f"cannot write the generated controller: {exc.strerror or exc}", file=out
+        ) from None
     return sorted(p for p in out.rglob("*") if p.is_file())

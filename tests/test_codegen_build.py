@@ -32,8 +32,12 @@ def test_every_fixture_and_the_thesis_controller_compile_with_strict_flags(tmp_p
         files = {p.name for p in generate(chart, out)}
         assert {"hc_core.h", "hc_statechart.c", "hc_python_ops.h", "Makefile"} <= files
         # the generated translation unit (the platform layer is F's and built by the other tests)
-        done = subprocess.run([cc, *WARNINGS, "-fsyntax-only", f"-I{out}", f"-I{out / 'lab'}",
-                               str(out / "hc_statechart.c")], capture_output=True, text=True, check=False)
+        done = subprocess.run(
+            [cc, *WARNINGS, "-fsyntax-only", f"-I{out}", f"-I{out / 'lab'}", str(out / "hc_statechart.c")],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
         assert done.returncode == 0 and not done.stderr, f"{chart.name}: {done.stderr}"
     # one complete library per compiler: every warning is a BuildError there
     assert build(tmp_path / CONTROLLER.stem, cc=cc, cache_dir=tmp_path / "cache").is_file()
@@ -82,13 +86,38 @@ def test_the_thesis_controller_matches_the_sismic_adapter_on_random_inputs(tmp_p
 
 def test_differential_tests_run_clean_under_asan_and_ubsan() -> None:
     # ASan must be the first library loaded: the sanitized cores run in a child pytest
-    runtimes = [subprocess.run(["gcc", f"-print-file-name={name}"], capture_output=True, text=True,
-                               check=True).stdout.strip() for name in ("libasan.so", "libubsan.so")]
-    env = dict(os.environ, LD_PRELOAD=":".join(runtimes), HC_CODEGEN_SANITIZE="1", PYTHONPATH=str(REPO),
-               HC_CODEGEN_EXAMPLES="20",
-               ASAN_OPTIONS="detect_leaks=0:abort_on_error=1", UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1")
-    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-p", "no:xdist",
-                           str(REPO / "tests" / "test_codegen_semantics.py")],
-                          capture_output=True, text=True, env=env, cwd=REPO, timeout=600)
+    runtimes = [
+        subprocess.run(
+            ["gcc", f"-print-file-name={name}"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        for name in ("libasan.so", "libubsan.so")
+    ]
+    env = dict(
+        os.environ,
+        LD_PRELOAD=":".join(runtimes),
+        HC_CODEGEN_SANITIZE="1",
+        PYTHONPATH=str(REPO),
+        HC_CODEGEN_EXAMPLES="20",
+        ASAN_OPTIONS="detect_leaks=0:abort_on_error=1",
+        UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1",
+    )
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "-p",
+            "no:xdist",
+            str(REPO / "tests" / "test_codegen_semantics.py"),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=REPO,
+        timeout=600,
+    )
     assert done.returncode == 0, (done.stdout[-3000:], done.stderr[-3000:])
     assert "runtime error" not in done.stderr and "AddressSanitizer" not in done.stderr

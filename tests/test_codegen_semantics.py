@@ -39,8 +39,17 @@ FIXTURES = Path(__file__).resolve().parent / "fixtures" / "charts" / "semantics"
 SANITIZE = os.environ.get("HC_CODEGEN_SANITIZE") == "1"
 EXAMPLES = int(os.environ.get("HC_CODEGEN_EXAMPLES", "60"))
 NONDETERMINISM, CONFLICT, QUEUE_FULL = 1, 2, 4
-_FLAGS = ("bumpLeft", "bumpRight", "wall", "cliffLeft", "cliffRight", "cliffFrontLeft", "cliffFrontRight",
-          "play", "advance")
+_FLAGS = (
+    "bumpLeft",
+    "bumpRight",
+    "wall",
+    "cliffLeft",
+    "cliffRight",
+    "cliffFrontLeft",
+    "cliffFrontRight",
+    "play",
+    "advance",
+)
 
 
 @dataclass(frozen=True)
@@ -82,10 +91,14 @@ class SismicDriver:
 
     def snapshot(self, fired: str = "") -> Snapshot:
         config = self.interp._configuration
-        return Snapshot(frozenset(config), tuple((v, self.ctx.get(v, 0)) for v in self.variables), fired,
-                        "+".join(sorted(self.interp.statechart.leaf_for(list(config)))),
-                        (int(self.ctx.get("leftWheelSpeed", 0)), int(self.ctx.get("rightWheelSpeed", 0))),
-                        self.phase)
+        return Snapshot(
+            frozenset(config),
+            tuple((v, self.ctx.get(v, 0)) for v in self.variables),
+            fired,
+            "+".join(sorted(self.interp.statechart.leaf_for(list(config)))),
+            (int(self.ctx.get("leftWheelSpeed", 0)), int(self.ctx.get("rightWheelSpeed", 0))),
+            self.phase,
+        )
 
     def step(self, record: np.void) -> Snapshot:
         self.tick += 1
@@ -95,8 +108,13 @@ class SismicDriver:
             self.interp.queue(event)
         self.queued = len(self.interp._external_queue)
         macro = self.interp.execute_once()
-        fired = "" if macro is None else ";".join(
-            f"{s.transition.source}->{s.transition.target or ''}" for s in macro.steps if s.transition)
+        fired = (
+            ""
+            if macro is None
+            else ";".join(
+                f"{s.transition.source}->{s.transition.target or ''}" for s in macro.steps if s.transition
+            )
+        )
         if macro is not None:
             self._phase([n for s in macro.steps for n in s.entered_states])
         return self.snapshot(fired)
@@ -108,12 +126,14 @@ class CDriver:
     def __init__(self, library: Path) -> None:
         self.ctl = CController(1, library=library, via_stream=False)
         lib = self.ctl.library
-        for name, res, args in (("hc_core_is_active", ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32]),
-                                ("hc_core_error", ctypes.c_int32, [ctypes.c_void_p]),
-                                ("hc_core_variable", ctypes.c_double, [ctypes.c_void_p, ctypes.c_int32]),
-                                ("hc_core_variable_type", ctypes.c_int32, [ctypes.c_int32]),
-                                ("hc_core_variable_name", ctypes.c_char_p, [ctypes.c_int32]),
-                                ("hc_core_variable_count", ctypes.c_int32, [])):
+        for name, res, args in (
+            ("hc_core_is_active", ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32]),
+            ("hc_core_error", ctypes.c_int32, [ctypes.c_void_p]),
+            ("hc_core_variable", ctypes.c_double, [ctypes.c_void_p, ctypes.c_int32]),
+            ("hc_core_variable_type", ctypes.c_int32, [ctypes.c_int32]),
+            ("hc_core_variable_name", ctypes.c_char_p, [ctypes.c_int32]),
+            ("hc_core_variable_count", ctypes.c_int32, []),
+        ):
             getattr(lib, name).restype, getattr(lib, name).argtypes = res, args
         self.lib = lib
         self.variables = [lib.hc_core_variable_name(i).decode() for i in range(lib.hc_core_variable_count())]
@@ -127,14 +147,24 @@ class CDriver:
         return self.lib.hc_core_error(self.ptr)
 
     def snapshot(self) -> Snapshot:
-        config = frozenset(n for i, n in enumerate(self.ctl.state_names) if self.lib.hc_core_is_active(self.ptr, i))
+        config = frozenset(
+            n for i, n in enumerate(self.ctl.state_names) if self.lib.hc_core_is_active(self.ptr, i)
+        )
         values = []
         for i, name in enumerate(self.variables):
             raw = self.lib.hc_core_variable(self.ptr, i)
-            values.append((name, bool(raw) if self._types[i] == 0 else int(raw) if self._types[i] == 1 else raw))
+            values.append(
+                (name, bool(raw) if self._types[i] == 0 else int(raw) if self._types[i] == 1 else raw)
+            )
         out = self.ctl.outputs[0]
-        return Snapshot(config, tuple(values), self.ctl.fired()[0], self.ctl.states()[0],
-                        (int(out["leftWheelSpeed"]), int(out["rightWheelSpeed"])), int(out["phase"]))
+        return Snapshot(
+            config,
+            tuple(values),
+            self.ctl.fired()[0],
+            self.ctl.states()[0],
+            (int(out["leftWheelSpeed"]), int(out["rightWheelSpeed"])),
+            int(out["phase"]),
+        )
 
     def step(self, record: np.void) -> Snapshot:
         self.ctl.step(np.array([record], dtype=INPUTS_DTYPE), np.ones(1, dtype=bool))
@@ -147,7 +177,11 @@ def assert_same(expected: Snapshot, got: Snapshot, *, tick: int, with_outputs: b
         assert name == name_c and _same(want, have), f"tick {tick}: {name} sismic {want!r} C {have!r}"
     if with_outputs:
         assert (got.fired, got.states, got.wheels, got.phase) == (
-            expected.fired, expected.states, expected.wheels, expected.phase), f"tick {tick}"
+            expected.fired,
+            expected.states,
+            expected.wheels,
+            expected.phase,
+        ), f"tick {tick}"
 
 
 def run_both(model: ChartModel, library: Path, records: list[np.void]) -> list[Snapshot]:
@@ -202,8 +236,10 @@ def records(fields: dict[str, st.SearchStrategy]) -> st.SearchStrategy[list[np.v
 
 _BOOL = st.booleans()
 _RARE = st.sampled_from([False, False, False, True])
-_FLOAT = st.one_of(st.sampled_from([0.0, -0.0, 0.25, -0.25, 0.3, -0.7, 1.0, 2.5]),
-                   st.floats(-20.0, 20.0, allow_nan=False, allow_infinity=False))
+_FLOAT = st.one_of(
+    st.sampled_from([0.0, -0.0, 0.25, -0.25, 0.3, -0.7, 1.0, 2.5]),
+    st.floats(-20.0, 20.0, allow_nan=False, allow_infinity=False),
+)
 _INT = st.one_of(st.sampled_from([0, 1, -1, 3, -3, 7, -7, 50, -50, 51]), st.integers(-1000, 1000))
 FLAGS = {name: _BOOL for name in _FLAGS}
 CASES = {
@@ -216,8 +252,15 @@ CASES = {
     "parallel": {name: _RARE for name in _FLAGS},
     "timers": {name: _RARE for name in _FLAGS},
     "final": {name: _RARE for name in _FLAGS},
-    "expressions": FLAGS | {"netDistance": _INT, "netAngle": _INT, "wallSignal": st.integers(0, 4095),
-                            "accelX": _FLOAT, "accelY": _FLOAT, "accelZ": _FLOAT},
+    "expressions": FLAGS
+    | {
+        "netDistance": _INT,
+        "netAngle": _INT,
+        "wallSignal": st.integers(0, 4095),
+        "accelX": _FLOAT,
+        "accelY": _FLOAT,
+        "accelZ": _FLOAT,
+    },
 }
 
 
@@ -225,8 +268,13 @@ CASES = {
 def test_sismic_and_c_agree_step_by_step(name: str, compiled) -> None:
     model, library = compiled(name)
 
-    @settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
-              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @settings(
+        max_examples=EXAMPLES,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+    )
     @given(records(CASES[name]))
     def check(seq: list[np.void]) -> None:
         run_both(model, library, seq)
@@ -300,12 +348,20 @@ def test_parallel_regions_fire_in_name_order_and_exit_in_sismic_order(compiled) 
 
 def test_events_are_queued_from_bool_inputs_and_eventless_goes_first(compiled) -> None:
     model, library = compiled("events")
-    steps = run_both(model, library, _seq({"play": 1}, {}, {"cliffRight": 1}, {"wall": 1, "bumpLeft": 1}, {}, {},
-                                          {}))
+    steps = run_both(
+        model, library, _seq({"play": 1}, {}, {"cliffRight": 1}, {"wall": 1, "bumpLeft": 1}, {}, {}, {})
+    )
     # play -> internal transition sends ping (served next tick); the eventless transitions of ticks 4
     # and 5 keep bumpLeft queued until tick 6
-    assert [s.fired for s in steps] == ["Idle->", "Idle->Pinged", "Pinged->Idle", "Idle->Idle2", "Idle2->Idle",
-                                        "Idle->Busy", ""]
+    assert [s.fired for s in steps] == [
+        "Idle->",
+        "Idle->Pinged",
+        "Pinged->Idle",
+        "Idle->Idle2",
+        "Idle2->Idle",
+        "Idle->Busy",
+        "",
+    ]
     assert dict(steps[-1].variables)["got"] == (((2 * 3) + 3) * 3 + 1)
 
 
