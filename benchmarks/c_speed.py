@@ -156,8 +156,8 @@ def record_inputs(world_name: str, *, params: dict[str, str],
     return trace.inputs, trace.left, trace.right, trace.phase, wall, result.outcome
 
 
-def c_step_cost(inputs: np.ndarray, *, params: dict[str, str], work: Path) -> list[str]:
-    """Run the timing harness over ``inputs``; returns the figures as printable lines."""
+def c_step_cost(inputs: np.ndarray, *, params: dict[str, str], work: Path) -> tuple[str, float]:
+    """Run the timing harness over ``inputs``; returns the printable figures and the mean step, ns."""
     from generator.generate import generate
 
     src = work / "harness"
@@ -173,9 +173,9 @@ def c_step_cost(inputs: np.ndarray, *, params: dict[str, str], work: Path) -> li
     subprocess.run(cmd, check=True)
     steps, median, p999, worst, mean, _ = subprocess.run([str(exe), str(data), "5"], check=True,
                                                          capture_output=True, text=True).stdout.split()
-    return [f"C step cost over {steps} recorded steps (N_DIRECTIONS=72, fastest of 5 replays per step): "
+    return (f"C step cost over {steps} recorded steps (N_DIRECTIONS=72, fastest of 5 replays per step): "
             f"median {median} ns, p99.9 {p999} ns, worst {worst} ns; mean {float(mean):.0f} ns in an untimed "
-            f"loop   goal: median <= 1000 ns"]
+            f"loop   goal: median <= 1000 ns", float(mean))
 
 
 def main() -> None:
@@ -189,11 +189,10 @@ def main() -> None:
         work = Path(tmp)
         inputs, left, right, phase, sismic_wall, outcome = record_inputs(args.world, params=params,
                                                                          max_time=args.time)
-        for line in c_step_cost(inputs, params=params, work=work):
-            print(line)
+        line, step_mean = c_step_cost(inputs, params=params, work=work)
+        print(line)
 
-        ctl = from_chart(None, n=1, params=params)
-        lib = ctl.library
+        lib = from_chart(None, n=1, params=params).library
         so = Path(lib._name)
         size_out = subprocess.run(["size", str(so)], capture_output=True,
                                   text=True).stdout.strip().splitlines()
@@ -203,19 +202,22 @@ def main() -> None:
         world = load_world(args.world)
         config = SimConfig(play_presses=(0.5,))
         start = time.perf_counter()
-        c_result = run_missions(world, ctl, seeds=[1], config=config, max_time=args.time)[0]
-        c_wall = time.perf_counter() - start
-        start = time.perf_counter()
         run_missions(world, Replay(left, right, phase), seeds=[1], config=config, max_time=args.time)
         sim_wall = time.perf_counter() - start
-        print(f"closed-loop mission ({args.world}, {len(inputs)} ticks, outcome sismic {outcome} / C "
-              f"{c_result.outcome}): sismic {sismic_wall:.2f} s, C {c_wall:.3f} s = "
-              f"{sismic_wall / c_wall:.1f}x faster (goal >= 50x); the simulator alone (replaying the "
-              f"wheel speeds) takes {sim_wall:.3f} s of that")
-        ctl_s = max(sismic_wall - sim_wall, 1e-9)
-        ctl_c = max(c_wall - sim_wall, 1e-9)
-        print(f"  controller share of the mission: sismic {ctl_s:.2f} s, C {ctl_c:.3f} s "
-              f"(incl. Python-side stream encoding) = {ctl_s / ctl_c:.0f}x")
+        print(f"closed-loop mission ({args.world}, {len(inputs)} ticks): sismic {sismic_wall:.2f} s "
+              f"({outcome}); the simulator alone (replaying the wheel speeds) {sim_wall:.3f} s")
+        for via_stream, path in ((False, "hc_step_batch"), (True, "OI stream frames")):
+            ctl = from_chart(None, n=1, params=params, via_stream=via_stream)
+            start = time.perf_counter()
+            c_result = run_missions(world, ctl, seeds=[1], config=config, max_time=args.time)[0]
+            c_wall = time.perf_counter() - start
+            share_s, share_c = sismic_wall - sim_wall, max(c_wall - sim_wall, 1e-9)
+            print(f"  C via {path}: {c_wall:.3f} s ({c_result.outcome}) = {sismic_wall / c_wall:.1f}x faster "
+                  f"(goal >= 50x); controller share sismic {share_s:.2f} s vs C {share_c:.3f} s = "
+                  f"{share_s / share_c:.0f}x")
+        sismic_step = (sismic_wall - sim_wall) / len(inputs) * 1e9
+        print(f"  controller step alone: sismic {sismic_step:,.0f} ns vs C {step_mean:.0f} ns per tick = "
+              f"{sismic_step / step_mean:,.0f}x")
 
         n = args.robots
         batch = CController(n, library=Path(so), via_stream=False)

@@ -98,6 +98,8 @@ class Lockstep:
         self.tick = 0
         self.compared = np.zeros(self.n, dtype=np.int64)
         self.divergence: Divergence | None = None
+        #: per robot, ``(tick, configuration)`` each time the configuration changed (what the mission covered)
+        self.changes: list[list[tuple[int, str]]] = [[(0, label)] for label in reference.states()]
         self.params = getattr(reference, "params", None)
         self._before = (list(reference.states()), list(candidate.states()))
 
@@ -121,6 +123,8 @@ class Lockstep:
                 if self.stop:
                     raise Diverged(self.divergence.describe())
             self.compared[i] += 1
+            if states[i] != self._before[0][i]:
+                self.changes[i].append((self.tick, states[i]))
         self._before = (list(states), list(c_states))
         return left, right
 
@@ -159,6 +163,12 @@ class EquivalenceReport:
     ticks: int
     outcome: str
     divergence: Divergence | None
+    changes: tuple[tuple[int, str], ...] = ()
+
+    @property
+    def visited(self) -> frozenset[str]:
+        """Every configuration the mission went through."""
+        return frozenset(label for _tick, label in self.changes)
 
     @property
     def equivalent(self) -> bool:
@@ -166,7 +176,8 @@ class EquivalenceReport:
 
     def summary(self) -> str:
         verdict = "identical" if self.equivalent else f"DIVERGED at tick {self.divergence.tick}"  # type: ignore[union-attr]
-        return f"{self.case.label():40s} {self.ticks:8d} ticks  {self.outcome:10s} {verdict}"
+        return (f"{self.case.label():40s} {self.ticks:8d} ticks {len(self.visited):3d} configurations  "
+                f"{self.outcome:10s} {verdict}")
 
     def divergence_text(self) -> str:
         return f"{self.case.label()}\n{self.divergence.describe()}" if self.divergence else ""
@@ -215,7 +226,7 @@ def run_case(case: EquivalenceCase, *, chart: Path | None = None, params: Mappin
     if lockstep.divergence is None and result.outcome == "error":
         raise SimulationError(f"{case.label()}: the mission failed: {result.detail}", field="equivalence")
     return EquivalenceReport(case=case, ticks=int(lockstep.compared[0]), outcome=result.outcome,
-                             divergence=lockstep.divergence)
+                             divergence=lockstep.divergence, changes=tuple(lockstep.changes[0]))
 
 
 def run_cases(cases: Sequence[EquivalenceCase], *, chart: Path | None = None,

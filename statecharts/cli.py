@@ -135,8 +135,30 @@ def coverage(
         typer.echo(f"wrote {output}")
 
 
+def diagrams(
+    output: Annotated[Path | None, typer.Option("--output", "-o", help="Folder (default: docs/diagrams).")] = None,
+    check_only: Annotated[
+        bool, typer.Option("--check", help="Only check that the pictures match the charts; exit 1 if stale.")
+    ] = False,
+) -> None:
+    """Regenerate the README's diagrams of the thesis charts (or check that they are up to date)."""
+    from statecharts.render.gallery import DEFAULT_DIR, stale_pictures, write_gallery
+
+    folder = output or DEFAULT_DIR
+    if check_only:
+        stale = stale_pictures(folder)
+        if stale:
+            typer.echo(f"stale diagrams in {folder}: {', '.join(stale)}; run `hillclimb diagrams`", err=True)
+            raise typer.Exit(1)
+        typer.echo(f"diagrams in {folder} are up to date")
+        return
+    for path in write_gallery(folder):
+        typer.echo(f"wrote {path}")
+
+
 def register(app: typer.Typer) -> None:
-    """Add ``render``, ``check`` and ``coverage`` to the ``hillclimb`` command."""
+    """Add ``render``, ``check``, ``coverage`` and ``diagrams`` to the ``hillclimb`` command."""
     app.command("render")(render)
+    app.command("diagrams")(diagrams)
     app.command("check")(check)
     app.command("coverage")(coverage)

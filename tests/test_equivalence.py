@@ -62,6 +62,10 @@ def test_bad_case_names_are_clear_errors() -> None:
 def test_sismic_and_c_give_identical_traces(case: EquivalenceCase, max_time: float) -> None:
     report = run_case(case, max_time=max_time)
     assert report.equivalent, report.divergence_text()
+    assert {"Paused Ready", "Resuming", "Drive"} <= report.visited
+    if max_time > 65.0:  # paused at 60 s, resumed at 65 s: the deep history was compared too
+        resumed = [tick for tick, label in report.changes if label == "Resuming"]
+        assert len(resumed) == 2 and 60.0 < resumed[1] * 0.015 < 66.0
     # every tick of the mission was compared (a timeout runs to the cap: 15 ms ticks)
     assert abs(report.ticks - max_time / 0.015) <= 1 or report.outcome != "timeout"
 
