@@ -73,6 +73,17 @@ class NavigationGrid:
             return -1
         return int(f)
 
+    def cell_centre(self, c: float) -> float:
+        """Centre coordinate of the cell holding ``c`` (``c`` itself when off the grid).
+
+        Rays start here (thesis Figure 3.5 indexes ``searchGrid[x + xOffset][y + yOffset]`` from the
+        robot's cell), so step 1 reads the neighbouring cell whatever the position inside the cell.
+        """
+        ix = self.index(c)
+        if ix < 0:
+            return c
+        return (ix + 0.5) - self.offset
+
     def read(self, x: float, y: float) -> int:
         """Value of the cell at ``(x, y)``; ``-1`` (obstacle) off the grid."""
         ix = self.index(x)

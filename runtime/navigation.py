@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from hillclimb.errors import ChartError
-from runtime.grid import DEG, NavigationGrid
+from runtime.grid import DEG, NavigationGrid, x_major
 from runtime.heading import choose_heading, is_lattice_heading, turn_direction, wrap180
 
 ArgType = str  # "int" | "float" | "bool" (chart types, convention 2)
@@ -146,15 +146,38 @@ class Navigation:
         return self.grid.mark_track(float(x0), float(y0), float(heading_deg), float(distance_mm))
 
     def mark_obstacle(self, x: float, y: float, heading_deg: float) -> bool:
-        """Mark the apparent obstacle ``OBSTACLE_DISTANCE`` ahead along ``heading_deg``."""
-        a = float(heading_deg) * DEG
+        """Mark the apparent obstacle ``OBSTACLE_DISTANCE`` from ``(x, y)`` along ``heading_deg``.
+
+        When that point lies in the robot's own cell (350 mm cells hold the robot and a wall it
+        touches), the neighbouring cell along the heading's dominant axis is marked instead: the cell
+        step 1 of the ray in that direction reads (:meth:`choose_heading`). A −1 in the robot's own cell
+        could never be seen by a ray (docs/navigation.md).
+        """
+        x = float(x)
+        y = float(y)
+        h = float(heading_deg)
+        a = h * DEG
         d = self.obstacle_cells
-        return self.grid.mark_obstacle(x + d * math.cos(a), y + d * math.sin(a))
+        ox = x + d * math.cos(a)
+        oy = y + d * math.sin(a)
+        g = self.grid
+        if g.index(ox) == g.index(x) and g.index(oy) == g.index(y):
+            cx = g.cell_centre(x)
+            cy = g.cell_centre(y)
+            if x_major(h):
+                ox = cx + (1.0 if math.cos(a) > 0.0 else -1.0)
+                oy = cy
+            else:
+                ox = cx
+                oy = cy + (1.0 if math.sin(a) > 0.0 else -1.0)
+        return g.mark_obstacle(ox, oy)
 
     def choose_heading(self, x: float, y: float, blocked_heading_deg: float) -> float:
-        """See :func:`runtime.heading.choose_heading`."""
-        return choose_heading(self.grid, float(x), float(y), float(blocked_heading_deg),
-                              n_directions=self.n_directions, reach=self.reach)
+        """See :func:`runtime.heading.choose_heading`; the rays start at the centre of the robot's
+        cell (:meth:`NavigationGrid.cell_centre`)."""
+        g = self.grid
+        return choose_heading(g, g.cell_centre(float(x)), g.cell_centre(float(y)),
+                              float(blocked_heading_deg), n_directions=self.n_directions, reach=self.reach)
 
     def hill_detected(self, ax: float, ay: float) -> bool:
         """Thesis 3.2.3: the squared tilt ``ax² + ay²`` reaches the threshold (≈ 8.1° at 0.02)."""

@@ -3,27 +3,36 @@
 from __future__ import annotations
 
 import json
+import math
 import sys
-from enum import Enum
+from enum import StrEnum
 from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from hillclimb.errors import ParameterError, SimulationError
 
+if TYPE_CHECKING:
+    from collections.abc import Callable
 
-class ControllerKind(str, Enum):
+    from sim.interface import Controller
+    from sim.mission import MissionResult
+    from sim.world.model import World
+
+
+class ControllerKind(StrEnum):
     sismic = "sismic"
     c = "c"
     bounce = "bounce"
 
 
-class FaultName(str, Enum):
+class FaultName(StrEnum):
     clean = "clean"
     thesis = "thesis"
 
 
-class Odometry(str, Enum):
+class Odometry(StrEnum):
     thesis = "thesis"
     lab = "lab"
 
@@ -41,27 +50,55 @@ def parse_params(items: list[str] | None) -> dict[str, str]:
 
 def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
     if path.suffix.lower() not in allowed:
-        raise SimulationError(
-            f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option
-        )
+        raise SimulationError(f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option)
 
 
 def run(
-    controller: ControllerKind = typer.Option(ControllerKind.sismic, "--controller", "-c",
-                                              help="Which controller drives the robot."),
-    world: str = typer.Option("nhc1", "--world", "-w", help="Built-in world name or world YAML file."),
-    seed: int = typer.Option(1, "--seed", "-s", help="Seed of the run (faults, jitter, bounce turns)."),
-    chart: Path | None = typer.Option(None, "--chart", help="Statechart YAML (default: the thesis controller)."),
-    param: list[str] = typer.Option([], "--param", "-p", metavar="NAME=VALUE",
-                                    help="Override a chart parameter, e.g. DRIVE_SPEED=80 (repeatable)."),
-    faults: FaultName = typer.Option(FaultName.clean, "--faults", help="Sensor fault profile."),
-    odometry: Odometry = typer.Option(Odometry.thesis, "--odometry",
-                                      help="netDistance/netAngle convention (SPEC §3)."),
-    max_time: float = typer.Option(3600.0, "--max-time", min=0.1, help="Time cap in simulated seconds."),
-    contracts: bool = typer.Option(False, "--contracts/--no-contracts", help="Check sismic contracts."),
-    trace: Path | None = typer.Option(None, "--trace", help="Write the trace of every tick here (.npz)."),
-    plot: Path | None = typer.Option(None, "--plot", help="Draw the trajectory over the world (.png/.svg)."),
-    as_json: bool = typer.Option(False, "--json", help="Print the result as one JSON object."),
+    controller: Annotated[
+        ControllerKind, typer.Option("--controller", "-c", help="Which controller drives the robot.")
+    ] = ControllerKind.sismic,
+    world: Annotated[
+        str, typer.Option("--world", "-w", help="Built-in world name or world YAML file.")
+    ] = "nhc1",
+    seed: Annotated[
+        int, typer.Option("--seed", "-s", help="Seed of the run (faults, jitter, bounce turns).")
+    ] = 1,
+    chart: Annotated[
+        Path | None, typer.Option("--chart", help="Statechart YAML (default: the thesis controller).")
+    ] = None,
+    param: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--param",
+            "-p",
+            metavar="NAME=VALUE",
+            help="Override a chart parameter, e.g. DRIVE_SPEED=80 (repeatable).",
+        ),
+    ] = None,
+    faults: Annotated[FaultName, typer.Option("--faults", help="Sensor fault profile.")] = FaultName.clean,
+    odometry: Annotated[
+        Odometry, typer.Option("--odometry", help="netDistance/netAngle convention (SPEC §3).")
+    ] = Odometry.thesis,
+    max_time: Annotated[
+        float, typer.Option("--max-time", min=0.1, help="Time cap in simulated seconds.")
+    ] = 3600.0,
+    contracts: Annotated[
+        bool, typer.Option("--contracts/--no-contracts", help="Check sismic contracts.")
+    ] = False,
+    trace: Annotated[
+        Path | None, typer.Option("--trace", help="Write the trace of every tick here (.npz).")
+    ] = None,
+    plot: Annotated[
+        Path | None, typer.Option("--plot", help="Draw the trajectory over the world (.png/.svg).")
+    ] = None,
+    jitter: Annotated[
+        bool,
+        typer.Option(
+            "--jitter/--no-jitter",
+            help="Perturb the start pose slightly (2 cm, 2°), seeded by --seed, as the sweeps do.",
+        ),
+    ] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the result as one JSON object.")] = False,
 ) -> None:
     """Run one mission and print its outcome, search time and mission time."""
     from sim.config import SimConfig
@@ -77,9 +114,26 @@ def run(
     the_world = load_world(world)
     ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
     config = SimConfig(odometry=odometry.value)
+    start_poses = None
+    if jitter:
+        from sim.mission import start_jitter
+
+        start_poses = [
+            start_jitter(the_world, seed=seed, position_sd=0.02, heading_sd=math.radians(2.0), config=config)
+        ]
     record = trace is not None or plot is not None
-    results = _run_with_progress(run_missions, the_world, ctl, seed=seed, config=config, faults=faults.value,
-                                 max_time=max_time, record=record, quiet=as_json)
+    results = _run_with_progress(
+        run_missions,
+        the_world,
+        ctl,
+        seeds=[seed],
+        config=config,
+        faults=faults.value,
+        max_time=max_time,
+        record=record,
+        start_poses=start_poses,
+        quiet=as_json,
+    )
     result = results[0]
     if trace is not None and result.trace is not None:
         trace.parent.mkdir(parents=True, exist_ok=True)
@@ -88,11 +142,19 @@ def run(
         from sim.world.picture import save_world_picture
 
         plot.parent.mkdir(parents=True, exist_ok=True)
-        title = (f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
-                 f" after {result.mission_time:.0f} s")
+        title = (
+            f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
+            f" after {result.mission_time:.0f} s"
+        )
         save_world_picture(the_world, plot, trajectory=result.trace.xy(), title=title)
-    summary = {"world": the_world.name, "controller": controller.value, "seed": seed, "params": params,
-               "faults": faults.value, **result.to_dict()}
+    summary = {
+        "world": the_world.name,
+        "controller": controller.value,
+        "seed": seed,
+        "params": params,
+        "faults": faults.value,
+        **result.to_dict(),
+    }
     summary.pop("trace", None)
     if as_json:
         typer.echo(json.dumps(summary, sort_keys=True))
@@ -109,23 +171,36 @@ def run(
         typer.echo(f"picture: {plot}")
 
 
-def _run_with_progress(run_missions, world, ctl, *, seed, config, faults, max_time, record, quiet):  # type: ignore[no-untyped-def]
+def _run_with_progress(
+    run_missions: Callable[..., list[MissionResult]],
+    world: World,
+    ctl: Controller,
+    *,
+    quiet: bool,
+    max_time: float,
+    **kwargs: Any,
+) -> list[MissionResult]:
     """One mission with a progress bar over simulated time (hidden for --json or when not a terminal)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     if quiet or not sys.stderr.isatty():
-        return run_missions(world, ctl, seeds=[seed], config=config, faults=faults, max_time=max_time,
-                            record=record)
-    with Progress(TextColumn("[bold]simulating"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} s"),
-                  TimeElapsedColumn(), transient=True) as bar:
+        return run_missions(world, ctl, max_time=max_time, **kwargs)
+    with Progress(
+        TextColumn("[bold]simulating"),
+        BarColumn(),
+        TextColumn("{task.completed:.0f}/{task.total:.0f} s"),
+        TimeElapsedColumn(),
+        transient=True,
+    ) as bar:
         task = bar.add_task("mission", total=max_time)
-        return run_missions(world, ctl, seeds=[seed], config=config, faults=faults, max_time=max_time,
-                            record=record, progress=lambda t: bar.update(task, completed=t))
+        return run_missions(
+            world, ctl, max_time=max_time, progress=lambda t: bar.update(task, completed=t), **kwargs
+        )
 
 
 def show(
-    world: str = typer.Argument(..., help="Built-in world name or world YAML file."),
-    output: Path = typer.Option(..., "--output", "-o", help="Picture to write (.png, .svg or .pdf)."),
+    world: Annotated[str, typer.Argument(help="Built-in world name or world YAML file.")],
+    output: Annotated[Path, typer.Option("--output", "-o", help="Picture to write (.png, .svg or .pdf).")],
 ) -> None:
     """Draw a world from above: heights shaded, ramp slope direction, start pose."""
     from sim.world.builtin import load_world
@@ -139,8 +214,8 @@ def show(
 
 
 def import_cybersim(
-    xml: Path = typer.Argument(..., help="CyberSim environment file (LabVIEW LVData XML)."),
-    output: Path = typer.Option(..., "--output", "-o", help="World YAML to write."),
+    xml: Annotated[Path, typer.Argument(help="CyberSim environment file (LabVIEW LVData XML).")],
+    output: Annotated[Path, typer.Option("--output", "-o", help="World YAML to write.")],
 ) -> None:
     """Convert a CyberSim environment (XML plus the STL scene it names) into a world file."""
     from sim.world.cybersim import import_cybersim as do_import
@@ -152,7 +227,9 @@ def import_cybersim(
     output.parent.mkdir(parents=True, exist_ok=True)
     save_world(the_world, output)
     ramps = the_world.ramps()
-    typer.echo(f"wrote {output}: {len(the_world.solids)} solids, {len(the_world.boxes)} boxes, {len(ramps)} ramp(s)")
+    typer.echo(
+        f"wrote {output}: {len(the_world.solids)} solids, {len(the_world.boxes)} boxes, {len(ramps)} ramp(s)"
+    )
 
 
 worlds_app = typer.Typer(help="Built-in and generated worlds.", no_args_is_help=True)
@@ -165,20 +242,28 @@ def worlds_list() -> None:
 
     for name in builtin_world_names():
         w = load_world(name)
-        typer.echo(f"{name:18s} {w.arena[2] - w.arena[0]:.1f} × {w.arena[3] - w.arena[1]:.1f} m, "
-                   f"{len(w.solids)} solids, {len(w.boxes)} boxes, {len(w.ramps())} ramp(s)")
+        typer.echo(
+            f"{name:18s} {w.arena[2] - w.arena[0]:.1f} × {w.arena[3] - w.arena[1]:.1f} m, "
+            f"{len(w.solids)} solids, {len(w.boxes)} boxes, {len(w.ramps())} ramp(s)"
+        )
 
 
 @worlds_app.command("generate")
 def worlds_generate(
-    seed: int = typer.Option(..., "--seed", help="Seed: the same seed gives the same world."),
-    output: Path = typer.Option(..., "--output", "-o", help="World YAML to write."),
-    width: float = typer.Option(6.4, "--width", min=2.0, max=50.0, help="Room width (m)."),
-    depth: float = typer.Option(6.4, "--depth", min=2.0, max=50.0, help="Room depth (m)."),
-    blocks: int = typer.Option(4, "--blocks", min=0, max=40, help="Number of random blocks."),
-    box_on_ramp: bool | None = typer.Option(None, "--box-on-ramp/--no-box-on-ramp",
-                                            help="Force a box on the ramp on or off (default: random)."),
-    picture: Path | None = typer.Option(None, "--picture", help="Also draw the world (.png/.svg)."),
+    seed: Annotated[int, typer.Option("--seed", help="Seed: the same seed gives the same world.")],
+    output: Annotated[Path, typer.Option("--output", "-o", help="World YAML to write.")],
+    width: Annotated[float, typer.Option("--width", min=2.0, max=50.0, help="Room width (m).")] = 6.4,
+    depth: Annotated[float, typer.Option("--depth", min=2.0, max=50.0, help="Room depth (m).")] = 6.4,
+    blocks: Annotated[int, typer.Option("--blocks", min=0, max=40, help="Number of random blocks.")] = 4,
+    box_on_ramp: Annotated[
+        bool | None,
+        typer.Option(
+            "--box-on-ramp/--no-box-on-ramp", help="Force a box on the ramp on or off (default: random)."
+        ),
+    ] = None,
+    picture: Annotated[
+        Path | None, typer.Option("--picture", help="Also draw the world (.png/.svg).")
+    ] = None,
 ) -> None:
     """Generate a random solvable world (the start can reach the ramp's foot)."""
     from sim.world.format import save_world
@@ -201,8 +286,8 @@ trace_app = typer.Typer(help="Recorded traces: check properties, summarise.", no
 
 @trace_app.command("check")
 def trace_check(
-    traces: list[Path] = typer.Argument(..., help="Trace files (.npz) from `hillclimb run --trace`."),
-    as_json: bool = typer.Option(False, "--json", help="Print violations as JSON."),
+    traces: Annotated[list[Path], typer.Argument(help="Trace files (.npz) from `hillclimb run --trace`.")],
+    as_json: Annotated[bool, typer.Option("--json", help="Print violations as JSON.")] = False,
 ) -> None:
     """Check the thesis controller's trace properties; exit 1 when any is violated."""
     from runtime.trace_properties import check_trace
@@ -225,7 +310,7 @@ def trace_check(
 
 
 @trace_app.command("show")
-def trace_show(trace: Path = typer.Argument(..., help="Trace file (.npz).")) -> None:
+def trace_show(trace: Annotated[Path, typer.Argument(help="Trace file (.npz).")]) -> None:
     """Summarise a trace: metadata, duration, states visited."""
     from collections import Counter
 

@@ -16,7 +16,7 @@ from generator.c_layout import OUTPUTS_DTYPE, assemble
 from generator.controller import CController, from_chart, load_library
 from generator.fuzz.run import build_fuzzer, run_fuzzer
 from generator.oi_stream import encode_group6
-from hillclimb.errors import GenerationError, SimulationError
+from hillclimb.errors import ChartError, GenerationError, SimulationError
 from sim.controllers import create_controller
 from sim.interface import INPUTS_DTYPE, PHASE_CLIMB, PHASE_SEARCH, empty_inputs
 
@@ -138,10 +138,11 @@ def test_bad_arguments_are_clear_errors(library: Path) -> None:
     ctl = CController(2, library=library)
     with pytest.raises(SimulationError, match="INPUTS_DTYPE"):
         ctl.step(empty_inputs(3), np.ones(3, dtype=bool))
-    with pytest.raises(GenerationError, match="C generator not built yet"):
-        from_chart(None, n=1)
-    with pytest.raises(GenerationError, match="C generator not built yet"):
-        create_controller("c", n=1, chart=None, params={}, contracts=False, seed=0)
+    # from_chart generates, builds and loads (G2); a bad chart is the loader's one clear error
+    with pytest.raises(ChartError, match="cannot read chart"):
+        from_chart(Path("/no/such/chart.yaml"), n=1)
+    with pytest.raises(ChartError, match="cannot read chart"):
+        create_controller("c", n=1, chart=Path("/no/such/chart.yaml"), params={}, contracts=False, seed=0)
 
 
 def test_sanitizer_build_of_the_test_core(tmp_path: Path) -> None:

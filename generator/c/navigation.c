@@ -168,11 +168,34 @@ int32_t hc_nav_mark_track(const hc_nav_t *nav, int32_t *grid, double x0, double 
     return marked;
 }
 
+/* NavigationGrid.cell_centre: centre of the cell holding c (c itself off the grid). */
+static double nav_cell_centre(const hc_nav_t *nav, double c)
+{
+    int32_t i = hc_nav_index(nav, c);
+    return i < 0 ? c : ((double)i + 0.5) - nav->offset;
+}
+
 int32_t hc_nav_mark_obstacle(const hc_nav_t *nav, int32_t *grid, double x, double y, double heading_deg)
 {
     double a = heading_deg * HC_NAV_DEG;
-    int32_t ix = hc_nav_index(nav, x + nav->obstacle_cells * cos(a));
-    int32_t iy = hc_nav_index(nav, y + nav->obstacle_cells * sin(a));
+    double ox = x + nav->obstacle_cells * cos(a);
+    double oy = y + nav->obstacle_cells * sin(a);
+    int32_t ix;
+    int32_t iy;
+    /* in the robot's own cell: the neighbour along the dominant axis (runtime/navigation.py) */
+    if (hc_nav_index(nav, ox) == hc_nav_index(nav, x) && hc_nav_index(nav, oy) == hc_nav_index(nav, y)) {
+        double cx = nav_cell_centre(nav, x);
+        double cy = nav_cell_centre(nav, y);
+        if (nav_x_major(heading_deg)) {
+            ox = cx + (cos(a) > 0.0 ? 1.0 : -1.0);
+            oy = cy;
+        } else {
+            ox = cx;
+            oy = cy + (sin(a) > 0.0 ? 1.0 : -1.0);
+        }
+    }
+    ix = hc_nav_index(nav, ox);
+    iy = hc_nav_index(nav, oy);
     if (ix < 0 || iy < 0) {
         return 0;
     }
@@ -271,6 +294,9 @@ double hc_nav_choose_heading(const hc_nav_t *nav, const int32_t *grid, double x,
     int64_t best_score = 0;
     double best_away = 0.0;
     int32_t k;
+    /* rays start at the centre of the robot's cell (runtime/navigation.py) */
+    x = nav_cell_centre(nav, x);
+    y = nav_cell_centre(nav, y);
     for (k = 0; k < n; ++k) {
         double heading;
         int64_t score;
