@@ -143,7 +143,7 @@ class CController:
                 for row in self.outputs]
 
 
-def from_chart(chart: Any, *, n: int, params: dict[str, float] | None = None, contracts: bool = False,
+def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, contracts: bool = False,
                seed: int = 0, via_stream: bool | None = None) -> CController:
     """Generate C from ``chart``, build it and load it: the ``create_controller("c", ...)`` entry.
 

@@ -132,7 +132,7 @@ class Lockstep:
                     wheels: tuple[np.ndarray, np.ndarray], c_wheels: tuple[np.ndarray, np.ndarray],
                     phases: np.ndarray, c_phases: np.ndarray) -> Divergence:
         record = inputs[i]
-        values = {name: record[name].item() for name in inputs.dtype.names}
+        values = {name: record[name].item() for name in inputs.dtype.names or ()}
         context = getattr(self.reference, "context", None)
         variables: dict[str, Any] = {}
         if callable(context):

@@ -149,8 +149,7 @@ class Navigation:
         """Mark the apparent obstacle ``OBSTACLE_DISTANCE`` from ``(x, y)`` along ``heading_deg``.
 
         When that point lies in the robot's own cell (350 mm cells hold the robot and a wall it
-        touches), the neighbouring cell along the heading's dominant axis is marked instead: the cell
-        step 1 of the ray in that direction reads (:meth:`choose_heading`). A −1 in the robot's own cell
+        touches), the cell that step 1 of the ray in that direction reads is marked instead (:meth:`choose_heading`). A −1 in the robot's own cell
         could never be seen by a ray (docs/navigation.md).
         """
         x = float(x)
@@ -164,12 +163,14 @@ class Navigation:
         if g.index(ox) == g.index(x) and g.index(oy) == g.index(y):
             cx = g.cell_centre(x)
             cy = g.cell_centre(y)
+            c = math.cos(a)
+            s = math.sin(a)
             if x_major(h):
-                ox = cx + (1.0 if math.cos(a) > 0.0 else -1.0)
-                oy = cy
+                ox = cx + (1.0 if c > 0.0 else -1.0)
+                oy = cy + s / math.fabs(c)
             else:
-                ox = cx
-                oy = cy + (1.0 if math.sin(a) > 0.0 else -1.0)
+                ox = cx + c / math.fabs(s)
+                oy = cy + (1.0 if s > 0.0 else -1.0)
         return g.mark_obstacle(ox, oy)
 
     def choose_heading(self, x: float, y: float, blocked_heading_deg: float) -> float:

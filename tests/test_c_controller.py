@@ -16,7 +16,7 @@ from generator.c_layout import OUTPUTS_DTYPE, assemble
 from generator.controller import CController, from_chart, load_library
 from generator.fuzz.run import build_fuzzer, run_fuzzer
 from generator.oi_stream import encode_group6
-from hillclimb.errors import ChartError, GenerationError, SimulationError
+from hillclimb.errors import ChartError, SimulationError
 from sim.controllers import create_controller
 from sim.interface import INPUTS_DTYPE, PHASE_CLIMB, PHASE_SEARCH, empty_inputs
 

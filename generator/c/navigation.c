@@ -182,16 +182,18 @@ int32_t hc_nav_mark_obstacle(const hc_nav_t *nav, int32_t *grid, double x, doubl
     double oy = y + nav->obstacle_cells * sin(a);
     int32_t ix;
     int32_t iy;
-    /* in the robot's own cell: the neighbour along the dominant axis (runtime/navigation.py) */
+    /* in the robot's own cell: the cell step 1 of the ray reads (runtime/navigation.py) */
     if (hc_nav_index(nav, ox) == hc_nav_index(nav, x) && hc_nav_index(nav, oy) == hc_nav_index(nav, y)) {
         double cx = nav_cell_centre(nav, x);
         double cy = nav_cell_centre(nav, y);
+        double c = cos(a);
+        double s = sin(a);
         if (nav_x_major(heading_deg)) {
-            ox = cx + (cos(a) > 0.0 ? 1.0 : -1.0);
-            oy = cy;
+            ox = cx + (c > 0.0 ? 1.0 : -1.0);
+            oy = cy + s / fabs(c);
         } else {
-            ox = cx;
-            oy = cy + (sin(a) > 0.0 ? 1.0 : -1.0);
+            ox = cx + c / fabs(s);
+            oy = cy + (s > 0.0 ? 1.0 : -1.0);
         }
     }
     ix = hc_nav_index(nav, ox);
