@@ -16,7 +16,8 @@ statechart:
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
     SEARCH_DISTANCE: int = 5000  # mm, reach of one ray [0, 100000] (thesis 3.2.2)
     GRID_CELLS: int = 161  # cells per side; 8 m each way at 100 mm cells [3, 2001] (thesis 3.2.1)
-    OBSTACLE_DISTANCE: int = 200  # mm from the robot centre to a detected obstacle [0, 4000] (thesis 3.2.1)
+    OBSTACLE_DISTANCE: int = 200  # mm from the robot centre to the wall-sensor point at WALL_THRESHOLD [0, 4000] (thesis 3.2.1, SPEC §3)
+    WALL_SENSOR_ANGLE: int = -40  # deg, direction of that point from the centre relative to the heading [-180, 180] (SPEC §3)
     HILL_THRESHOLD: float = 0.02  # g^2, accelX^2 + accelY^2 >= it means tilted [0.0, 1.0] (thesis 3.2.3)
     WALL_THRESHOLD: int = 500  # wallSignal at which a wall is certainly not the hill [0, 4095] (thesis 3.2.4)
     BACKUP_DISTANCE: int = 25  # mm backed up after a bump [1, 1000] (thesis 3.2.4)
@@ -157,7 +158,7 @@ statechart:
             guard: wallSignal >= WALL_THRESHOLD
             priority: 1
             action: |
-              mark_obstacle(x, y, wrap180(netAngle))
+              mark_obstacle(x, y, wrap180(netAngle + WALL_SENSOR_ANGLE))
               target = choose_heading(x, y, blocked)
               turn_sign = turn_direction(target, netAngle)
           # Addition (docs/navigation.md): an obstacle too low for the wall sensor never gives a signal;
