@@ -129,6 +129,9 @@ class NavigationGrid:
         s = math.sin(a)
         along = math.fabs(distance_mm) / self.cell_size
         marked = 0
+        i = 0
+        last_x = x0
+        last_y = y0
         if x_major(heading_deg):
             steps = along * math.fabs(c)
             sx = 1.0 if c > 0.0 else -1.0
@@ -138,6 +141,8 @@ class NavigationGrid:
                 if self.visit(x0 + i * sx, y0 + i * slope):
                     marked += 1
                 i += 1
+            last_x = x0 + (i - 1) * sx
+            last_y = y0 + (i - 1) * slope
         else:
             steps = along * math.fabs(s)
             sy = 1.0 if s > 0.0 else -1.0
@@ -147,6 +152,16 @@ class NavigationGrid:
                 if self.visit(x0 + i * slope, y0 + i * sy):
                     marked += 1
                 i += 1
+            last_x = x0 + (i - 1) * slope
+            last_y = y0 + (i - 1) * sy
+        # the cell where the track ends (3.2.1: "all cells between" start and end), when the steps
+        # stopped short of it
+        if i > 0:
+            end_x = x0 + along * c
+            end_y = y0 + along * s
+            if self.index(end_x) != self.index(last_x) or self.index(end_y) != self.index(last_y):
+                if self.visit(end_x, end_y):
+                    marked += 1
         return marked
 
     def mark_obstacle(self, x: float, y: float) -> bool:

@@ -146,31 +146,29 @@ class Navigation:
         return self.grid.mark_track(float(x0), float(y0), float(heading_deg), float(distance_mm))
 
     def mark_obstacle(self, x: float, y: float, heading_deg: float) -> bool:
-        """Mark the apparent obstacle ``OBSTACLE_DISTANCE`` from ``(x, y)`` along ``heading_deg``.
+        """Mark the apparent obstacle ``OBSTACLE_DISTANCE`` from the robot along ``heading_deg``, in
+        the cell a ray in that direction reads (see :meth:`choose_heading`).
 
-        When that point lies in the robot's own cell (350 mm cells hold the robot and a wall it
-        touches), the cell that step 1 of the ray in that direction reads is marked instead (:meth:`choose_heading`). A −1 in the robot's own cell
-        could never be seen by a ray (docs/navigation.md).
+        From the centre of the robot's cell, step ``k = max(1, round(OBSTACLE_DISTANCE · |dominant
+        component| / CELL_SIZE))`` along the heading's dominant axis (the other axis at ``k · slope``),
+        as :func:`runtime.heading.ray_score` steps. A point 200 mm away can otherwise fall in the
+        robot's own cell (which no ray reads) or in a cell next to the ray (docs/navigation.md).
         """
-        x = float(x)
-        y = float(y)
         h = float(heading_deg)
         a = h * DEG
-        d = self.obstacle_cells
-        ox = x + d * math.cos(a)
-        oy = y + d * math.sin(a)
+        c = math.cos(a)
+        s = math.sin(a)
         g = self.grid
-        if g.index(ox) == g.index(x) and g.index(oy) == g.index(y):
-            cx = g.cell_centre(x)
-            cy = g.cell_centre(y)
-            c = math.cos(a)
-            s = math.sin(a)
-            if x_major(h):
-                ox = cx + (1.0 if c > 0.0 else -1.0)
-                oy = cy + s / math.fabs(c)
-            else:
-                ox = cx + c / math.fabs(s)
-                oy = cy + (1.0 if s > 0.0 else -1.0)
+        cx = g.cell_centre(float(x))
+        cy = g.cell_centre(float(y))
+        if x_major(h):
+            k = max(1.0, math.floor(self.obstacle_cells * math.fabs(c) + 0.5))
+            ox = cx + k * (1.0 if c > 0.0 else -1.0)
+            oy = cy + k * (s / math.fabs(c))
+        else:
+            k = max(1.0, math.floor(self.obstacle_cells * math.fabs(s) + 0.5))
+            ox = cx + k * (c / math.fabs(s))
+            oy = cy + k * (1.0 if s > 0.0 else -1.0)
         return g.mark_obstacle(ox, oy)
 
     def choose_heading(self, x: float, y: float, blocked_heading_deg: float) -> float:

@@ -148,8 +148,10 @@ int32_t hc_nav_mark_track(const hc_nav_t *nav, int32_t *grid, double x0, double 
     double steps;
     double slope;
     double sign;
+    double last_x = x0;
+    double last_y = y0;
     int32_t marked = 0;
-    int32_t i;
+    int32_t i = 0;
     if (nav_x_major(heading_deg)) {
         steps = along * fabs(c);
         sign = c > 0.0 ? 1.0 : -1.0; /* -0.0 > 0.0 is false in both languages */
@@ -157,12 +159,25 @@ int32_t hc_nav_mark_track(const hc_nav_t *nav, int32_t *grid, double x0, double 
         for (i = 0; (double)i < steps && i < nav->max_track_steps; ++i) {
             marked += nav_visit(nav, grid, x0 + (double)i * sign, y0 + (double)i * slope);
         }
+        last_x = x0 + (double)(i - 1) * sign;
+        last_y = y0 + (double)(i - 1) * slope;
     } else {
         steps = along * fabs(s);
         sign = s > 0.0 ? 1.0 : -1.0;
         slope = c / fabs(s);
         for (i = 0; (double)i < steps && i < nav->max_track_steps; ++i) {
             marked += nav_visit(nav, grid, x0 + (double)i * slope, y0 + (double)i * sign);
+        }
+        last_x = x0 + (double)(i - 1) * slope;
+        last_y = y0 + (double)(i - 1) * sign;
+    }
+    /* the end cell when the steps stopped short of it (runtime/grid.py) */
+    if (i > 0) {
+        double end_x = x0 + along * c;
+        double end_y = y0 + along * s;
+        if (hc_nav_index(nav, end_x) != hc_nav_index(nav, last_x)
+            || hc_nav_index(nav, end_y) != hc_nav_index(nav, last_y)) {
+            marked += nav_visit(nav, grid, end_x, end_y);
         }
     }
     return marked;
@@ -177,24 +192,27 @@ static double nav_cell_centre(const hc_nav_t *nav, double c)
 
 int32_t hc_nav_mark_obstacle(const hc_nav_t *nav, int32_t *grid, double x, double y, double heading_deg)
 {
+    /* step k of the ray from the centre of the robot's cell (runtime/navigation.py) */
     double a = heading_deg * HC_NAV_DEG;
-    double ox = x + nav->obstacle_cells * cos(a);
-    double oy = y + nav->obstacle_cells * sin(a);
+    double c = cos(a);
+    double s = sin(a);
+    double cx = nav_cell_centre(nav, x);
+    double cy = nav_cell_centre(nav, y);
+    double k;
+    double ox;
+    double oy;
     int32_t ix;
     int32_t iy;
-    /* in the robot's own cell: the cell step 1 of the ray reads (runtime/navigation.py) */
-    if (hc_nav_index(nav, ox) == hc_nav_index(nav, x) && hc_nav_index(nav, oy) == hc_nav_index(nav, y)) {
-        double cx = nav_cell_centre(nav, x);
-        double cy = nav_cell_centre(nav, y);
-        double c = cos(a);
-        double s = sin(a);
-        if (nav_x_major(heading_deg)) {
-            ox = cx + (c > 0.0 ? 1.0 : -1.0);
-            oy = cy + s / fabs(c);
-        } else {
-            ox = cx + c / fabs(s);
-            oy = cy + (s > 0.0 ? 1.0 : -1.0);
-        }
+    if (nav_x_major(heading_deg)) {
+        k = floor(nav->obstacle_cells * fabs(c) + 0.5);
+        k = k > 1.0 ? k : 1.0;
+        ox = cx + k * (c > 0.0 ? 1.0 : -1.0);
+        oy = cy + k * (s / fabs(c));
+    } else {
+        k = floor(nav->obstacle_cells * fabs(s) + 0.5);
+        k = k > 1.0 ? k : 1.0;
+        ox = cx + k * (c / fabs(s));
+        oy = cy + k * (s > 0.0 ? 1.0 : -1.0);
     }
     ix = hc_nav_index(nav, ox);
     iy = hc_nav_index(nav, oy);

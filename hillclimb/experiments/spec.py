@@ -21,6 +21,12 @@ from ruamel.yaml.error import YAMLError
 
 from hillclimb.errors import ExperimentError
 
+
+def _version() -> str:
+    from hillclimb import __version__
+
+    return __version__
+
 SPECS_DIR = Path(__file__).resolve().parent / "specs"
 #: the thesis's default setting (chapter 4: 20°, 350 mm, 40 mm/s), the baseline of the log-rank tests.
 THESIS_DEFAULT: dict[str, Any] = {"N_DIRECTIONS": 18, "CELL_SIZE": 350, "DRIVE_SPEED": 40}
@@ -87,18 +93,28 @@ class ExperimentSpec:
 
     def identity(self) -> dict[str, Any]:
         """The result-determining content, as plain JSON data."""
-        chart_sha = None
-        if self.chart is not None:
-            chart_sha = hashlib.sha256(Path(self.chart).read_bytes()).hexdigest()
         return {
             "controller": self.controller,
-            "chart_sha256": chart_sha,
+            "chart_sha256": self.chart_digest(),
+            "hillclimb": _version(),
             "contracts": self.contracts,
             "faults": self.faults,
             "position_sd": self.position_sd,
             "heading_sd_deg": self.heading_sd_deg,
             "max_time": self.max_time,
         }
+
+    def chart_digest(self) -> str | None:
+        """SHA-256 of the *composed* chart (includes resolved) the runs execute, so editing an included
+        machine or the default chart invalidates old results; ``None`` for the bounce controller."""
+        if self.controller == "bounce":
+            return None
+        from runtime.sismic_controller import DEFAULT_CHART
+        from statecharts.loader import load_chart
+        from statecharts.to_sismic import to_sismic_yaml
+
+        model = load_chart(Path(self.chart) if self.chart is not None else DEFAULT_CHART)
+        return hashlib.sha256(to_sismic_yaml(model).encode("utf-8")).hexdigest()
 
     @property
     def hash(self) -> str:

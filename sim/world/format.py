@@ -42,7 +42,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from shapely.geometry import Polygon
 
 from hillclimb.errors import WorldError
-from sim.world.model import Box, Solid, StartPose, World
+from sim.world.model import Box, BoxRole, Solid, StartPose, World, vector3
 
 FORMAT = "hillclimb-world/1"
 HEADER = f"""\
@@ -261,7 +261,8 @@ def _num(data: Any, path: list[str | int], file: str | None) -> float:
 
 
 def _build(data: Any, file: str | None) -> World:
-    arena = tuple(_num(data, ["arena", k], file) for k in ("xmin", "ymin", "xmax", "ymax"))
+    xmin, ymin, xmax, ymax = (_num(data, ["arena", k], file) for k in ("xmin", "ymin", "xmax", "ymax"))
+    arena = (xmin, ymin, xmax, ymax)
     if arena[2] <= arena[0]:
         raise _fail("arena xmax must be greater than xmin", data, ["arena", "xmax"], file)
     if arena[3] <= arena[1]:
@@ -299,10 +300,7 @@ def _build(data: Any, file: str | None) -> World:
         )
     boxes = []
     for i, b in enumerate(data.get("boxes") or []):
-        vec = {
-            k: tuple(_num(data, ["boxes", i, k, j], file) for j in range(3))
-            for k in ("position", "axis", "size")
-        }
+        vec = {k: vector3(_num(data, ["boxes", i, k, j], file) for j in range(3)) for k in ("position", "axis", "size")}
         if not any(vec["axis"]):
             raise _fail("rotation axis must not be the zero vector", data, ["boxes", i, "axis"], file)
         _unique(str(b["name"]), ["boxes", i, "name"], names, data, file)
@@ -310,16 +308,16 @@ def _build(data: Any, file: str | None) -> World:
             Box(
                 name=str(b["name"]),
                 position=vec["position"],
-                axis=vec["axis"],  # type: ignore[arg-type]
+                axis=vec["axis"],
                 angle=math.radians(_num(data, ["boxes", i, "angle_deg"], file)),
                 size=vec["size"],
-                role=str(b["role"]),
+                role=cast(BoxRole, str(b["role"])),  # the schema's enum admits only the BoxRole values
             )
-        )  # type: ignore[arg-type]
+        )
     return World(
         name=str(data["name"]),
         arena=arena,
-        start=StartPose(x=x, y=y, heading=heading),  # type: ignore[arg-type]
+        start=StartPose(x=x, y=y, heading=heading),
         solids=tuple(solids),
         boxes=tuple(boxes),
         source=None if data.get("source") is None else str(data["source"]),

@@ -13,10 +13,17 @@ objects). A box with ``role: ramp`` is a tilted board whose top face can be driv
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+
+
+def vector3(values: Iterable[float]) -> tuple[float, float, float]:
+    """Three coordinates (a numpy array or any iterable) as a tuple of Python floats."""
+    x, y, z = (float(c) for c in values)
+    return (x, y, z)
 
 
 @dataclass(frozen=True)
@@ -73,19 +80,21 @@ class Box:
         # e_u: the in-face axis pointing most uphill; e_v completes a right-handed (e_u, e_v, normal)
         up_a, up_b = a_dir[2], b_dir[2]
         if abs(up_a) >= abs(up_b):
-            e_u, length, e_v_raw, width = a_dir * (1.0 if up_a >= 0 else -1.0), 2 * half[i], b_dir, 2 * half[j]
+            e_u, length = a_dir * (1.0 if up_a >= 0 else -1.0), 2 * half[i]
+            e_v_raw, width = b_dir, 2 * half[j]
         else:
-            e_u, length, e_v_raw, width = b_dir * (1.0 if up_b >= 0 else -1.0), 2 * half[j], a_dir, 2 * half[i]
+            e_u, length = b_dir * (1.0 if up_b >= 0 else -1.0), 2 * half[j]
+            e_v_raw, width = a_dir, 2 * half[i]
         e_v = np.cross(normal, e_u)
         e_v /= np.linalg.norm(e_v)
         del e_v_raw
         origin = centre - e_u * (length / 2.0) - e_v * (width / 2.0)
         return RampFace(
             name=self.name,
-            origin=tuple(float(c) for c in origin),
-            e_u=tuple(float(c) for c in e_u),
-            e_v=tuple(float(c) for c in e_v),
-            normal=tuple(float(c) for c in normal),
+            origin=vector3(origin),
+            e_u=vector3(e_u),
+            e_v=vector3(e_v),
+            normal=vector3(normal),
             length=float(length),
             width=float(width),
         )
