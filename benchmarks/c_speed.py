@@ -205,16 +205,22 @@ def main() -> None:
         run_missions(world, Replay(left, right, phase), seeds=[1], config=config, max_time=args.time)
         sim_wall = time.perf_counter() - start
         print(f"closed-loop mission ({args.world}, {len(inputs)} ticks): sismic {sismic_wall:.2f} s "
-              f"({outcome}); the simulator alone (replaying the wheel speeds) {sim_wall:.3f} s")
+              f"({outcome}); the simulator alone, stepped from Python (replaying the wheel speeds) "
+              f"{sim_wall:.3f} s; C runs inside the simulator's numba loop (no Python per tick)")
         for via_stream, path in ((False, "hc_step_batch"), (True, "OI stream frames")):
             ctl = from_chart(None, n=1, params=params, via_stream=via_stream)
+            # warm-up: numba loads (or compiles) the closed-loop kernel on the first call in a process
+            run_missions(world, from_chart(None, n=1, params=params, via_stream=via_stream), seeds=[1],
+                         config=config, max_time=1.0)
             start = time.perf_counter()
             c_result = run_missions(world, ctl, seeds=[1], config=config, max_time=args.time)[0]
             c_wall = time.perf_counter() - start
-            share_s, share_c = sismic_wall - sim_wall, max(c_wall - sim_wall, 1e-9)
-            print(f"  C via {path}: {c_wall:.3f} s ({c_result.outcome}) = {sismic_wall / c_wall:.1f}x faster "
-                  f"(goal >= 50x); controller share sismic {share_s:.2f} s vs C {share_c:.3f} s = "
-                  f"{share_s / share_c:.0f}x")
+            # the two runs can differ in length (different outcome): compare per tick as well
+            per_tick_s, per_tick_c = sismic_wall / len(inputs), c_wall / max(c_result.ticks, 1)
+            print(f"  C via {path}: {c_wall:.3f} s ({c_result.outcome}, {c_result.ticks} ticks) = "
+                  f"{sismic_wall / c_wall:.1f}x faster (goal >= 50x); per tick sismic "
+                  f"{per_tick_s * 1e6:.1f} us "
+                  f"vs C {per_tick_c * 1e6:.2f} us = {per_tick_s / per_tick_c:.0f}x")
         sismic_step = (sismic_wall - sim_wall) / len(inputs) * 1e9
         print(f"  controller step alone: sismic {sismic_step:,.0f} ns vs C {step_mean:.0f} ns per tick = "
               f"{sismic_step / step_mean:,.0f}x")

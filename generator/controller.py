@@ -15,10 +15,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from generator.c_layout import OUTPUTS_DTYPE
-from generator.oi_stream import FRAME_SIZE, STATUS_MESSAGES, StreamError, encode_group6_batch
+from generator.oi_stream import STATUS_MESSAGES, FrameEncoder, StreamError, encode_frames
 from hillclimb.errors import BuildError, GenerationError, SimulationError
+from sim.engine import Simulator, advance
 from sim.interface import INPUTS_DTYPE
 
 _P = ctypes.c_void_p
@@ -61,6 +63,64 @@ def load_library(path: Path) -> ctypes.CDLL:
     return lib
 
 
+_U = ctypes.c_size_t
+#: the batch entries as numba calls them: pointers passed as addresses (same registers as pointers)
+_BATCH_PROTO = ctypes.CFUNCTYPE(_I32, _U, _U, _U, _U, _I32)
+_STREAM_PROTO = ctypes.CFUNCTYPE(_I32, _U, _U, _U, _U, _U, _U, _I32)
+
+
+@functools.cache
+def _kernel_entries(path: Path) -> tuple[Any, Any]:
+    """``hc_step_batch`` and ``hc_stream_step_batch`` of a loaded library as numba-callable functions."""
+    lib = load_library(path)
+    address = ctypes.cast(lib.hc_step_batch, ctypes.c_void_p).value
+    stream = ctypes.cast(lib.hc_stream_step_batch, ctypes.c_void_p).value
+    if address is None or stream is None:
+        raise BuildError("library lacks hc_step_batch / hc_stream_step_batch", file=path)
+    return _BATCH_PROTO(address), _STREAM_PROTO(stream)
+
+
+@njit(cache=True)
+def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
+                right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
+                segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray,
+                noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int, row_step: int,
+                ticks: int) -> tuple[int, int, int]:
+    """``ticks`` control periods of ``hc_step_batch`` then the simulator (see Simulator.step_many);
+    like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls)."""
+    running = 0
+    for k in range(ticks):
+        step(cs, rec_p, mask_p, out_p, n)
+        running = advance(states, active, left, right, phases, segs, bounds, ramps, cfg, faults, noise,
+                          row0 + k * row_step, rec, presses, tick0 + k)
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
+
+
+@njit(cache=True)
+def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out_p: int, status_p: int,
+                 n: int, raw: np.ndarray, frames: np.ndarray, moves: np.ndarray, bools: np.ndarray,
+                 bits: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
+                 states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
+                 ramps: np.ndarray, cfg: np.ndarray,
+                 faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray,
+                 tick0: int, row_step: int, ticks: int) -> tuple[int, int, int]:
+    """As :func:`_batch_loop` through Open Interface frames and ``hc_stream_step_batch``; stops before
+    advancing a tick whose frame the C parser rejected."""
+    running = 0
+    for k in range(ticks):
+        encode_frames(raw, frames, moves, bools, bits)
+        code = step(cs, rec_p, frames_p, mask_p, out_p, status_p, n)
+        if code != 0:
+            return k, running, code
+        running = advance(states, active, left, right, phases, segs, bounds, ramps, cfg, faults, noise,
+                          row0 + k * row_step, rec, presses, tick0 + k)
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
+
+
 def _names(lib: ctypes.CDLL, count: str, name: str) -> list[str]:
     names = []
     for i in range(getattr(lib, count)()):
@@ -91,39 +151,100 @@ class CController:
         start = (-self._raw.ctypes.data) % align
         self.instances = self._raw[start:start + n * size]
         self.outputs = np.zeros(n, dtype=OUTPUTS_DTYPE)
+        # field views of the output records, made once (the buffer never moves)
+        self._left, self._right = self.outputs["leftWheelSpeed"], self.outputs["rightWheelSpeed"]
+        self._phase = self.outputs["phase"]
         self._status = np.zeros(n, dtype=np.int32)
         self._stepped = False
         self.state_names = _names(self.library, "hc_state_count", "hc_state_name")
         self.transition_names = _names(self.library, "hc_transition_count", "hc_transition_name")
         self.library.hc_init_batch(self.instances.ctypes.data, n)
+        # the caller's buffers the prepared C call reads (see _bind); rebound when they change
+        self._bound: tuple[np.ndarray, np.ndarray] | None = None
+        self._keep: tuple[np.ndarray, np.ndarray] | None = None
+        self._call: Any = None
+        self._args: tuple[ctypes.c_void_p | int, ...] = ()
+        self._encoder: FrameEncoder | None = None
 
-    def step(self, inputs: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """One control period for every active robot; returns ``(left, right)`` wheel speeds (mm/s)."""
+    def _bind(self, inputs: np.ndarray, active: np.ndarray) -> bool:
+        """Prepare the C call with pointers to ``inputs`` and ``active`` (the simulator refills the same
+        buffers every tick, so the ctypes arguments are built once, not per tick). Returns ``False``
+        when the buffers cannot be read in place (they are then converted on every step)."""
         if inputs.dtype != INPUTS_DTYPE or inputs.shape != (self.n,):
             raise SimulationError(f"inputs must be ({self.n},) records of INPUTS_DTYPE, got "
                                   f"{inputs.shape} of {inputs.dtype}", field="inputs")
-        records = np.ascontiguousarray(inputs)
-        mask = np.ascontiguousarray(active, dtype=np.uint8)
-        if mask.shape != (self.n,):
-            raise SimulationError(f"active must have shape ({self.n},), got {mask.shape}", field="active")
-        cs, out = self.instances.ctypes.data, self.outputs.ctypes.data
+        if np.shape(active) != (self.n,):
+            raise SimulationError(f"active must have shape ({self.n},), got {np.shape(active)}",
+                                  field="active")
+        in_place = (inputs.flags.c_contiguous and isinstance(active, np.ndarray)
+                    and active.dtype in (np.bool_, np.uint8) and active.flags.c_contiguous)
+        records = inputs if in_place else np.ascontiguousarray(inputs)
+        mask = active if in_place else np.ascontiguousarray(active, dtype=np.uint8)
+        ptr = ctypes.c_void_p
+        cs, out = ptr(self.instances.ctypes.data), ptr(self.outputs.ctypes.data)
+        rec_p, mask_p = ptr(records.ctypes.data), ptr(mask.ctypes.data)
         if self.via_stream:
-            frames = np.ascontiguousarray(encode_group6_batch(records))
-            assert frames.shape == (self.n, FRAME_SIZE)
-            code = self.library.hc_stream_step_batch(cs, records.ctypes.data, frames.ctypes.data,
-                                                     mask.ctypes.data, out, self._status.ctypes.data, self.n)
+            self._encoder = FrameEncoder(records)
+            self._call = self.library.hc_stream_step_batch
+            self._args = (cs, rec_p, ptr(self._encoder.frames.ctypes.data), mask_p, out,
+                          ptr(self._status.ctypes.data), self.n)
+        else:
+            self._call = self.library.hc_step_batch
+            self._args = (cs, rec_p, mask_p, out, self.n)
+        # the pointers must outlive the call; converted copies are redone on the next step
+        self._keep = (records, mask)
+        self._bound = (inputs, active) if in_place else None
+        return in_place
+
+    def step(self, inputs: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """One control period for every active robot; returns ``(left, right)`` wheel speeds (mm/s)."""
+        bound = self._bound
+        if bound is None or bound[0] is not inputs or bound[1] is not active:
+            self._bind(inputs, active)
+        if self.via_stream:
+            assert self._encoder is not None
+            self._encoder.encode()
+            code = self._call(*self._args)
             if code != 0:
                 robot = int(np.flatnonzero(self._status)[0])
                 raise StreamError(f"robot {robot}: C parser rejected the frame: "
                                   f"{STATUS_MESSAGES.get(code, code)}", code=int(code))
         else:
-            self.library.hc_step_batch(cs, records.ctypes.data, mask.ctypes.data, out, self.n)
+            self._call(*self._args)
         self._stepped = True
-        return self.outputs["leftWheelSpeed"].copy(), self.outputs["rightWheelSpeed"].copy()
+        return self._left.copy(), self._right.copy()
+
+    def step_closed_loop(self, sim: Simulator) -> None:
+        """Advance ``sim`` by one or more control periods with this controller, the C core called from
+        the simulator's numba loop (no Python per tick); the ticks are exactly those of alternating
+        :meth:`step` and ``sim.step`` (:func:`sim.mission.run_missions` uses this when not recording).
+
+        :raises StreamError: the C parser rejected a frame (``sim`` stays at that tick).
+        """
+        if not self._bind(sim.inputs, sim.active):  # not readable in place: one tick the plain way
+            left, right = self.step(sim.inputs, sim.active)
+            sim.step(left, right, self.phases())
+            return
+        batch, stream = _kernel_entries(Path(self.library._name))
+        cs, rec_p = self.instances.ctypes.data, sim.inputs.ctypes.data
+        mask_p, out_p = sim.active.ctypes.data, self.outputs.ctypes.data
+        commands = (self._left, self._right, self._phase)
+        self._stepped = True
+        if not self.via_stream:
+            sim.step_many(_batch_loop, (batch, cs, rec_p, mask_p, out_p, self.n, *commands))
+            return
+        assert self._encoder is not None
+        frames_p, status_p = self._encoder.frames.ctypes.data, self._status.ctypes.data
+        code = sim.step_many(_stream_loop, (stream, cs, rec_p, frames_p, mask_p, out_p, status_p, self.n,
+                                            *self._encoder.kernel_args, *commands))
+        if code != 0:
+            robot = int(np.flatnonzero(self._status)[0])
+            raise StreamError(f"robot {robot}: C parser rejected the frame: "
+                              f"{STATUS_MESSAGES.get(code, code)}", code=int(code))
 
     def phases(self) -> np.ndarray:
         """``(n,)`` int8 phase per robot, as the core reported it at the last step."""
-        return self.outputs["phase"].astype(np.int8)
+        return self._phase.copy()
 
     def _label(self, ids: np.ndarray, names: list[str]) -> list[str]:
         return [names[i] if 0 <= i < len(names) else f"#{i}" for i in ids]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 
 import numpy as np
+from numba import njit
 
 from hillclimb.errors import HillclimbError
 from sim.interface import INPUTS_DTYPE, SENSOR_FIELDS
@@ -71,55 +72,86 @@ def _records(records: np.ndarray | np.void) -> np.ndarray:
     return arr.reshape(-1)
 
 
-def _gather_plan() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[tuple[int, np.ndarray,
-                                                                                        np.ndarray]]]:
-    """Byte moves from an INPUTS_DTYPE record to a frame: plain bytes (multi-byte values reordered to
-    big-endian), one-byte booleans, and per bit packet the source bytes and their bit weights."""
+def _gather_plan() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Byte moves from an INPUTS_DTYPE record to a frame, as ``(k, 2)``/``(k, 3)`` int64 tables:
+    plain bytes ``(record byte, frame byte)`` (multi-byte values reordered to big-endian), one-byte
+    booleans ``(record byte, frame byte)``, and bits ``(record byte, frame byte, bit weight)``."""
     fields = INPUTS_DTYPE.fields
     assert fields is not None
     little = sys.byteorder == "little"
-    src: list[int] = []
-    dst: list[int] = []
-    bool_src: list[int] = []
-    bool_dst: list[int] = []
-    bits: dict[int, list[tuple[int, int]]] = {}
+    moves: list[tuple[int, int]] = []
+    bools: list[tuple[int, int]] = []
+    bits: list[tuple[int, int, int]] = []
     for name, _kind, _c, packet in SENSOR_FIELDS:
         assert packet is not None
         offset, size, at = fields[name][1], PACKET_SIZES[packet], PACKET_OFFSETS[packet]
         if name in BITS:
-            bits.setdefault(at, []).append((offset, 1 << BITS[name]))
+            bits.append((offset, at, 1 << BITS[name]))
         elif name in BYTE_BOOLS:
-            bool_src.append(offset)
-            bool_dst.append(at)
+            bools.append((offset, at))
         else:
-            for k in range(size):
-                src.append(offset + (size - 1 - k if little else k))
-                dst.append(at + k)
-    packed = [(at, np.array([o for o, _w in items]), np.array([w for _o, w in items], dtype=np.uint8))
-              for at, items in bits.items()]
-    return np.array(src), np.array(dst), np.array(bool_src), np.array(bool_dst), packed
+            moves.extend((offset + (size - 1 - k if little else k), at + k) for k in range(size))
+    return (np.array(moves, dtype=np.int64).reshape(-1, 2), np.array(bools, dtype=np.int64).reshape(-1, 2),
+            np.array(bits, dtype=np.int64).reshape(-1, 3))
 
 
 _PLAN = _gather_plan()
+
+
+@njit(cache=True)
+def encode_frames(raw: np.ndarray, frames: np.ndarray, moves: np.ndarray, bools: np.ndarray,
+            bits: np.ndarray) -> None:
+    """Fill ``frames`` (n, 56) from the record bytes ``raw`` (n, itemsize); bytes no field maps to
+    (packets 15, 16) are left as they are (zero in a fresh buffer)."""
+    for i in range(raw.shape[0]):
+        r, f = raw[i], frames[i]
+        f[0], f[1], f[2] = FRAME_HEADER, FRAME_COUNT, FRAME_PACKET_ID
+        for k in range(moves.shape[0]):
+            f[moves[k, 1]] = r[moves[k, 0]]
+        for k in range(bools.shape[0]):
+            f[bools[k, 1]] = 1 if r[bools[k, 0]] != 0 else 0
+        for k in range(bits.shape[0]):
+            f[bits[k, 1]] = 0
+        for k in range(bits.shape[0]):
+            if r[bits[k, 0]] != 0:
+                f[bits[k, 1]] |= bits[k, 2]
+        total = 0
+        for k in range(FRAME_SIZE - 1):
+            total += f[k]
+        f[FRAME_SIZE - 1] = (256 - total % 256) % 256
+
+
+class FrameEncoder:
+    """Encodes the same ``(n,)`` INPUTS_DTYPE buffer into one preallocated ``(n, 56)`` frame buffer
+    every tick (no allocation per call): the stream path of :class:`generator.controller.CController`.
+
+    :param records: the contiguous records buffer the caller refills in place.
+    """
+
+    def __init__(self, records: np.ndarray) -> None:
+        rec = _records(records)
+        if not rec.flags.c_contiguous:
+            raise HillclimbError("the records buffer must be contiguous", field="records")
+        self.records = rec
+        self._raw = rec.view(np.uint8).reshape(rec.shape[0], INPUTS_DTYPE.itemsize)
+        self.frames = np.zeros((rec.shape[0], FRAME_SIZE), dtype=np.uint8)
+
+    @property
+    def kernel_args(self) -> tuple[np.ndarray, ...]:
+        """The arguments of :func:`encode_frames` for this buffer (for a numba loop that encodes)."""
+        return (self._raw, self.frames, *_PLAN)
+
+    def encode(self) -> np.ndarray:
+        """Re-encode the records as they are now; returns :attr:`frames` (overwritten next call)."""
+        encode_frames(*self.kernel_args)
+        return self.frames
 
 
 def encode_group6_batch(records: np.ndarray) -> np.ndarray:
     """Encode ``(n,)`` INPUTS_DTYPE records as an ``(n, 56)`` uint8 array of frames (odometry and the
     accelerometer are not part of the stream). Booleans are encoded as 0/1 whatever non-zero value
     they hold, exactly as the C parser reads them back."""
-    rec = np.ascontiguousarray(_records(records))
-    n = rec.shape[0]
-    raw = rec.view(np.uint8).reshape(n, INPUTS_DTYPE.itemsize)
-    src, dst, bool_src, bool_dst, packed = _PLAN
-    frames = np.zeros((n, FRAME_SIZE), dtype=np.uint8)
-    frames[:, 0], frames[:, 1], frames[:, 2] = FRAME_HEADER, FRAME_COUNT, FRAME_PACKET_ID
-    frames[:, dst] = raw[:, src]
-    frames[:, bool_dst] = raw[:, bool_src] != 0
-    for at, offsets, weights in packed:
-        frames[:, at] = ((raw[:, offsets] != 0) * weights).sum(axis=1, dtype=np.uint8)
-    total = frames[:, :-1].sum(axis=1, dtype=np.uint32)
-    frames[:, -1] = ((256 - total % 256) % 256).astype(np.uint8)
-    return frames
+    return FrameEncoder(np.ascontiguousarray(_records(records))).encode()
 
 
 def encode_group6(record: np.ndarray | np.void) -> bytes:

@@ -159,9 +159,9 @@ class NavigationGrid:
         if i > 0:
             end_x = x0 + along * c
             end_y = y0 + along * s
-            if self.index(end_x) != self.index(last_x) or self.index(end_y) != self.index(last_y):
-                if self.visit(end_x, end_y):
-                    marked += 1
+            moved_on = self.index(end_x) != self.index(last_x) or self.index(end_y) != self.index(last_y)
+            if moved_on and self.visit(end_x, end_y):
+                marked += 1
         return marked
 
     def mark_obstacle(self, x: float, y: float) -> bool:

@@ -114,8 +114,8 @@ class SismicController:
         self.model = load_chart(chart if chart is not None else DEFAULT_CHART, params=dict(params or {}))
         self.statechart = to_sismic(self.model)
         self._climb, self._done = climb_state, done_state
-        self._fields = [f for f in INPUTS_DTYPE.names if f in self.model.inputs_used]
-        zeros = dict.fromkeys(INPUTS_DTYPE.names, 0)
+        self._fields = [f for f in INPUTS_DTYPE.names or () if f in self.model.inputs_used]
+        zeros = dict.fromkeys(INPUTS_DTYPE.names or (), 0)
         self.interpreters: list[Interpreter] = []
         self.contexts: list[dict[str, Any]] = []
         self.navigation: list[Navigation] = []

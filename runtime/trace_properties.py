@@ -16,7 +16,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, SupportsFloat, cast
 
 from runtime.heading import direction_index, wrap180
 
@@ -258,7 +258,7 @@ def _chart_defaults(chart: str) -> dict[str, float]:
     from statecharts.loader import load_chart
 
     model = load_chart(chart)
-    return {n: d.value for n, d in model.declarations.items() if d.kind == "parameter"}  # type: ignore[misc]
+    return {n: d.value for n, d in model.declarations.items() if d.kind == "parameter"}
 
 
 def trace_parameters(trace: Any, params: Mapping[str, object] | None = None, *,
@@ -270,7 +270,8 @@ def trace_parameters(trace: Any, params: Mapping[str, object] | None = None, *,
         for name, value in source.items():
             if name in values:
                 kind = type(values[name])
-                values[name] = value if kind is bool else kind(float(value))
+                # recorded and given values are numbers or numeric strings
+                values[name] = value if kind is bool else kind(float(cast("SupportsFloat | str", value)))
     return values
 
 

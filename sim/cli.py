@@ -290,10 +290,10 @@ def trace_check(
     as_json: Annotated[bool, typer.Option("--json", help="Print violations as JSON.")] = False,
 ) -> None:
     """Check the thesis controller's trace properties; exit 1 when any is violated."""
-    from runtime.trace_properties import check_trace
+    from runtime.trace_properties import Violation, check_trace
     from sim.trace import Trace
 
-    all_violations = []
+    all_violations: list[tuple[Path, Violation]] = []
     for path in traces:
         tr = Trace.load(path)
         violations = check_trace(tr)

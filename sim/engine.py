@@ -18,7 +18,8 @@ penetration); the ``contact_decel_time`` deceleration exists only in the acceler
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -26,7 +27,7 @@ from numba import njit
 from hillclimb.errors import SimulationError
 from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, SimConfig
 from sim.contacts import resolve as resolve_contacts
-from sim.faults import FaultProfile, NoiseSource, resolve
+from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
 from sim.kinematics import (
     S_ACCF,
@@ -248,6 +249,30 @@ class Simulator:
                                self.noise.block, self.noise.take(), self.inputs, self.presses, self.tick)
         self.tick += 1
         return self.running
+
+    def step_many(self, loop: Callable[..., tuple[int, int, int]], controller_args: tuple[Any, ...]) -> int:
+        """Advance up to one noise block of control periods with a controller that runs inside a numba
+        kernel: the same ticks as alternating ``controller.step`` and :meth:`step`, without a Python
+        round trip per tick. ``loop(*controller_args, states, active, segments, seg_bounds, ramps,
+        cfg, faults, noise, row, inputs, presses, tick, row_step, ticks)`` (``controller_args`` end
+        with the ``left, right, phases`` buffers the controller writes and :func:`advance` reads)
+        steps the controller on the current inputs, then :func:`advance`, per tick, and returns
+        ``(ticks done, robots running, controller status)``; it stops early when no robot is running
+        or the controller reports a non-zero status (that tick is then not advanced).
+        Returns the controller status (0 = fine)."""
+        noise = self.noise
+        row0 = noise.take()
+        # a clean profile reads row 0 forever; 256 ticks per call keep progress reports coming
+        ticks, row_step = (BLOCK - row0, 1) if noise.enabled else (BLOCK, 0)
+        done, running, code = loop(*controller_args, self.state, self.active, self.scene.segments,
+                                   self.scene.seg_bounds, self.scene.ramps, self.cfg, self.fault_array,
+                                   noise.block, row0, self.inputs, self.presses, self.tick, row_step, ticks)
+        if noise.enabled:
+            noise.row = row0 + done
+        if done:
+            self.tick += done
+            self.running = running
+        return code
 
     def abort(self, mask: np.ndarray, outcome: int) -> None:
         """End the runs in ``mask`` (e.g. with ``error``) at the current tick."""

@@ -71,20 +71,29 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     recorder = Recorder(len(seeds)) if record else None
     detail = ""
     report_every = max(1, int(round(10.0 / config.dt)))
+    next_report = report_every
+    # a controller that can run inside the simulator's loop (the C core) does many ticks per call;
+    # recording needs every tick in Python, so it takes the plain path
+    closed_loop = getattr(controller, "step_closed_loop", None) if recorder is None else None
     while sim.running:
         try:
-            left, right = controller.step(sim.inputs, sim.active)
-            phases = controller.phases()
-            if recorder is not None:
-                recorder.append(sim.time, sim.world_pose(), sim.inputs, left, right, phases,
-                                controller.states(), controller.fired(), sim.active)
+            if closed_loop is not None:
+                closed_loop(sim)
+            else:
+                left, right = controller.step(sim.inputs, sim.active)
+                phases = controller.phases()
+                if recorder is not None:
+                    recorder.append(sim.time, sim.world_pose(), sim.inputs, left, right, phases,
+                                    controller.states(), controller.fired(), sim.active)
         except Exception as exc:  # a controller bug ends its runs as "error", never the whole program
             detail = f"{type(exc).__name__}: {exc}"
             sim.abort(sim.active.copy(), ERROR)
             break
-        sim.step(left, right, phases)
-        if progress is not None and sim.tick % report_every == 0:
+        if closed_loop is None:
+            sim.step(left, right, phases)
+        if progress is not None and sim.tick >= next_report:
             progress(min(1.0, sim.time / max_time))
+            next_report = (sim.tick // report_every + 1) * report_every
     if progress is not None:
         progress(1.0)
     results = []

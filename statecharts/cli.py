@@ -136,7 +136,9 @@ def coverage(
 
 
 def diagrams(
-    output: Annotated[Path | None, typer.Option("--output", "-o", help="Folder (default: docs/diagrams).")] = None,
+    output: Annotated[
+        Path | None, typer.Option("--output", "-o", help="Folder (default: docs/diagrams).")
+    ] = None,
     check_only: Annotated[
         bool, typer.Option("--check", help="Only check that the pictures match the charts; exit 1 if stale.")
     ] = False,

@@ -21,7 +21,7 @@ from __future__ import annotations
 import ast
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, cast
 
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, Declaration, Finding
@@ -381,7 +381,7 @@ def check_code(
     if isinstance(tree, ast.Expression):
         checker.expr(tree.body)
     else:
-        for stmt in tree.body:
+        for stmt in cast(ast.Module, tree).body:  # mode="exec" parses to a Module
             checker.statement(stmt)
     return checker.use
 

@@ -60,7 +60,7 @@ _C_BY_NAME = {name: c for name, _k, c, _p in SENSOR_FIELDS} | {name: c for name,
 
 #: inputs a chart may read, in :data:`INPUTS_DTYPE` order.
 INPUTS: MappingProxyType[str, InterfaceName] = MappingProxyType(
-    {name: _input(name, INPUTS_DTYPE[name].str[1:], _C_BY_NAME[name]) for name in INPUTS_DTYPE.names}
+    {name: _input(name, INPUTS_DTYPE[name].str[1:], _C_BY_NAME[name]) for name in INPUTS_DTYPE.names or ()}
 )
 
 #: outputs a chart assigns (wheel speeds, mm/s, −500…500 per SPEC §3).

@@ -24,7 +24,7 @@ from hillclimb.errors import ChartError
 from statecharts.declarations import apply_params, merge_declarations, parse_preamble
 from statecharts.expressions import check_chart_code
 from statecharts.interface import INPUTS, OUTPUTS
-from statecharts.model import ChartModel, Contracts, Declaration, StateModel, TransitionModel
+from statecharts.model import ChartModel, Contracts, Declaration, StateKind, StateModel, TransitionModel
 from statecharts.yaml_source import (
     checked_mapping,
     code_line,
@@ -50,7 +50,11 @@ STATE_KEYS = (
     "include",
 )
 TRANSITION_KEYS = ("target", "event", "guard", "action", "priority", "contract")
-_TYPES = {"final": "final", "shallow history": "shallow_history", "deep history": "deep_history"}
+_TYPES: dict[str, StateKind] = {
+    "final": "final",
+    "shallow history": "shallow_history",
+    "deep history": "deep_history",
+}
 _PRIORITIES = {"high": 1, "low": -1}
 #: keys an including state may not carry: its content comes from the included root (convention 5).
 _REPLACED_BY_INCLUDE = ("type", "initial", "states", "parallel states", "memory")
@@ -150,7 +154,7 @@ def _state(
         raise ChartError(
             f"{what}: a {stype} state cannot have children", file=file, line=yaml_line(node, kids_key)
         )
-    kind = (
+    kind: StateKind = (
         _TYPES[stype]
         if stype
         else ("orthogonal" if kids_key == "parallel states" and kids else "compound" if kids else "basic")

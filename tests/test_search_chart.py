@@ -54,7 +54,7 @@ def test_drive_to_test_for_hill_on_wall_marks_the_track() -> None:
     assert b.wheels == (20, 20)  # half speed
     assert b.ctx["x"] == 2.0 and b.ctx["y"] == 0.0  # 700 mm = 2 cells along the start heading
     c = 80  # centre cell of the 161-cell grid
-    assert b.grid[c:c + 3, c].tolist() == [1, 1, 0]  # i = 0, 1 (i < 2)
+    assert b.grid[c:c + 4, c].tolist() == [1, 1, 1, 0]  # i = 0, 1 (i < 2) and the end cell x = 2
     assert b.ctx["d0"] == 700
 
 
@@ -97,8 +97,9 @@ def test_test_for_hill_to_turn_on_strong_wall_signal_marks_and_chooses() -> None
     assert b.tick(wallSignal=499) == "Test for Hill"
     assert b.tick(wallSignal=500, netDistance=350) == "Turn"
     c = 80
-    # 350 mm driven: x = 1; obstacle 200 mm further along 0 deg: x = 1.571 -> floor(1.571 + 80.5) = 82
-    assert b.grid[82, c] == -1 and b.grid[80, c] == 1 and b.grid[81, c] == 0  # track: i = 0 only (i < 1)
+    # 350 mm driven: x = 1 (cell 81); the track marks i = 0 (i < 1) and the end cell 81. The obstacle
+    # 200 mm ahead is step round(200 / 350) -> 1 of the ray from the centre of cell 81: cell 82
+    assert b.grid[82, c] == -1 and b.grid[80, c] == 1 and b.grid[81, c] == 1
     target = b.ctx["target"]
     assert b.ctx["blocked"] == 0.0
     assert target != 0.0 and abs(target) % 20.0 == 0.0  # a 20-degree direction, not the blocked one
@@ -137,6 +138,9 @@ def test_bump_turn_to_turn_on_wall_signal() -> None:
     assert b.tick(netAngle=30, wallSignal=700) == "Turn"
     assert b.ctl.fired() == ["Bump Turn->Turn"]
     assert b.ctx["blocked"] == 0.0  # the heading that bumped, not the one facing the obstacle now
+    # the obstacle is where the wall sensor sees it: heading 30 + WALL_SENSOR_ANGLE (-40) = -10 deg,
+    # step 1 of that ray from the centre of the robot's cell 80: (1, tan(-10) = -0.18) -> cell (81, 80)
+    assert b.grid[81, 80] == -1 and int((b.grid == -1).sum()) == 1
 
 
 def test_bump_turn_gives_up_after_the_limit() -> None:

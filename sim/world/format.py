@@ -33,7 +33,7 @@ import json
 import math
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import jsonschema
 from ruamel.yaml import YAML
@@ -300,7 +300,10 @@ def _build(data: Any, file: str | None) -> World:
         )
     boxes = []
     for i, b in enumerate(data.get("boxes") or []):
-        vec = {k: vector3(_num(data, ["boxes", i, k, j], file) for j in range(3)) for k in ("position", "axis", "size")}
+        vec = {
+            k: vector3(_num(data, ["boxes", i, k, j], file) for j in range(3))
+            for k in ("position", "axis", "size")
+        }
         if not any(vec["axis"]):
             raise _fail("rotation axis must not be the zero vector", data, ["boxes", i, "axis"], file)
         _unique(str(b["name"]), ["boxes", i, "name"], names, data, file)

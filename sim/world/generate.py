@@ -23,7 +23,7 @@ from shapely.ops import unary_union
 from hillclimb.errors import WorldError
 from sim.world.format import representable_angle
 from sim.world.mesh import footprint_tuple
-from sim.world.model import Box, RampFace, Solid, StartPose, World
+from sim.world.model import Box, RampFace, Solid, StartPose, World, vector3
 
 ROBOT_RADIUS = 0.165  # SPEC §3
 WALL_HEIGHT = 0.31  # SPEC §5
@@ -157,13 +157,13 @@ def _ramp(
         centre = foot + e_u * (length / 2) - normal * (BOARD_THICKNESS / 2)
         rotvec = rot.as_rotvec()
         angle = float(np.linalg.norm(rotvec))
-        axis = tuple(float(c) for c in rotvec / angle)
+        axis = vector3(rotvec / angle)
         angle = representable_angle(angle)  # so that save → load gives an equal world
         board = Box(
             "ramp",
-            tuple(float(c) for c in centre),
+            vector3(centre),
             axis,
-            angle,  # type: ignore[arg-type]
+            angle,
             (board_w, length, BOARD_THICKNESS),
             "ramp",
         )
@@ -250,8 +250,8 @@ def _box_on(ramp: Box, rng: np.random.Generator) -> Box:
     angle = float(np.linalg.norm(rotvec))
     return Box(
         "box-on-ramp",
-        tuple(float(c) for c in centre),
-        tuple(float(c) for c in rotvec / angle),  # type: ignore[arg-type]
+        vector3(centre),
+        vector3(rotvec / angle),
         representable_angle(angle),
         size,
         "block",

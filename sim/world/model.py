@@ -19,6 +19,9 @@ from typing import Literal
 
 import numpy as np
 
+#: what a box is for: a drivable tilted board or an obstacle.
+BoxRole = Literal["ramp", "block"]
+
 
 def vector3(values: Iterable[float]) -> tuple[float, float, float]:
     """Three coordinates (a numpy array or any iterable) as a tuple of Python floats."""
@@ -48,7 +51,7 @@ class Box:
     axis: tuple[float, float, float]
     angle: float
     size: tuple[float, float, float]
-    role: Literal["ramp", "block"] = "block"
+    role: BoxRole = "block"
 
     def rotation(self) -> np.ndarray:
         """3×3 rotation matrix (Rodrigues) from box-local to world."""

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -15,9 +16,10 @@ from matplotlib.collections import PolyCollection
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
+from matplotlib.patches import Polygon as MplPolygon
 
 from hillclimb.errors import WorldError
-from sim.world.model import World
+from sim.world.model import RampFace, World
 
 ROBOT_RADIUS = 0.165  # SPEC §3
 CMAP = "viridis"
@@ -41,7 +43,11 @@ def draw_world(ax: Axes, world: World, *, norm: Normalize | None = None) -> Scal
         heights = [s.height for s in sorted(world.solids, key=lambda s: s.height)]
         ax.add_collection(
             PolyCollection(
-                polys, facecolors=mapping.to_rgba(heights), edgecolors="#333333", linewidths=0.6, zorder=2
+                polys,
+                facecolors=mapping.to_rgba(np.asarray(heights)),
+                edgecolors="#333333",
+                linewidths=0.6,
+                zorder=2,
             )
         )
     for face in world.ramps():
@@ -52,7 +58,8 @@ def draw_world(ax: Axes, world: World, *, norm: Normalize | None = None) -> Scal
         ax.add_patch(
             _polygon(
                 hull,
-                facecolor=mapping.to_rgba(float(corners[:, 2].max())),
+                # the stub wants an ndarray; to_rgba maps a scalar to one RGBA tuple
+                facecolor=mapping.to_rgba(float(corners[:, 2].max())),  # type: ignore[arg-type]
                 edgecolor="black",
                 lw=0.9,
                 zorder=5,
@@ -147,7 +154,7 @@ def save_world_picture(
         raise WorldError(f"cannot write picture: {exc.strerror}", file=path) from None
 
 
-def _draw_ramp(ax: Axes, face, mapping: ScalarMappable) -> None:  # type: ignore[no-untyped-def]
+def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
     """The part of the board above the floor, in strips shaded by height; arrow up-slope; top edge."""
     u0, w = face.floor_u(), face.width
     us = np.linspace(min(u0, face.floor_u(0.0), face.floor_u(w)), face.length, _RAMP_STRIPS + 1)
@@ -155,7 +162,8 @@ def _draw_ramp(ax: Axes, face, mapping: ScalarMappable) -> None:  # type: ignore
     for a, b in zip(us[:-1], us[1:], strict=True):
         quad = np.array([face.point(a, 0), face.point(a, w), face.point(b, w), face.point(b, 0)])
         strips.append(quad[:, :2])
-        colours.append(mapping.to_rgba(max(0.0, float(quad[:, 2].mean()))))
+        # the stub wants an ndarray; to_rgba maps a scalar to one RGBA tuple
+        colours.append(mapping.to_rgba(max(0.0, float(quad[:, 2].mean()))))  # type: ignore[arg-type]
     ax.add_collection(PolyCollection(strips, facecolors=colours, edgecolors="none", zorder=3))
     outline = np.array(
         [face.point(us[0], 0), face.point(us[0], w), face.point(face.length, w), face.point(face.length, 0)]
@@ -234,7 +242,5 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     return np.asarray(lower[:-1] + upper[:-1])
 
 
-def _polygon(points: np.ndarray, **kw):  # type: ignore[no-untyped-def]
-    from matplotlib.patches import Polygon as MplPolygon
-
+def _polygon(points: np.ndarray, **kw: Any) -> MplPolygon:
     return MplPolygon(points, closed=True, **kw)

@@ -19,7 +19,7 @@ import z3
 
 from statecharts.expressions import MATH_FUNCTIONS
 from statecharts.interface import INPUTS, OUTPUTS
-from statecharts.model import ChartModel, Finding, TransitionModel
+from statecharts.model import ChartModel, Finding, TransitionModel, Value
 
 _SORTS = {"int": z3.IntSort, "float": z3.RealSort, "bool": z3.BoolSort}
 #: solver budget per query (ms); an undecided query yields no finding.
@@ -151,10 +151,10 @@ def _arg_type(declared: object) -> str:
     return str(declared[1] if isinstance(declared, (tuple, list)) else declared)
 
 
-def _value(value: object, ctype: str) -> z3.ExprRef:
+def _value(value: Value, ctype: str) -> z3.ExprRef:
     if ctype == "bool":
         return z3.BoolVal(bool(value))
-    return z3.IntVal(int(value)) if ctype == "int" else z3.RealVal(float(value))  # type: ignore[arg-type]
+    return z3.IntVal(int(value)) if ctype == "int" else z3.RealVal(float(value))
 
 
 def _truth(e: z3.ExprRef) -> z3.BoolRef:
@@ -260,7 +260,7 @@ def guard_findings(model: ChartModel, *, navigation: Mapping[str, object]) -> li
         except (Untranslatable, z3.Z3Exception):
             guards[t.index] = None
             continue
-        if t.guard and _solve(encoder, guards[t.index]) is False:  # type: ignore[arg-type]
+        if t.guard and _solve(encoder, guards[t.index]) is False:
             findings.append(
                 Finding(
                     "never_true",

@@ -16,8 +16,8 @@ statechart:
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
     SEARCH_DISTANCE: int = 5000  # mm, reach of one ray [0, 100000] (thesis 3.2.2)
     GRID_CELLS: int = 161  # cells per side; 8 m each way at 100 mm cells [3, 2001] (thesis 3.2.1)
-    OBSTACLE_DISTANCE: int = 200  # mm from the robot centre to the wall-sensor point at WALL_THRESHOLD [0, 4000] (thesis 3.2.1, SPEC §3)
-    WALL_SENSOR_ANGLE: int = -40  # deg, direction of that point from the centre relative to the heading [-180, 180] (SPEC §3)
+    OBSTACLE_DISTANCE: int = 200  # mm from the robot centre to a detected obstacle [0, 4000] (thesis 3.2.1)
+    WALL_SENSOR_ANGLE: int = -40  # deg, where the wall sensor sees a wall at WALL_THRESHOLD, seen from the centre, relative to the heading [-180, 180] (SPEC §3)
     HILL_THRESHOLD: float = 0.02  # g^2, accelX^2 + accelY^2 >= it means tilted [0.0, 1.0] (thesis 3.2.3)
     WALL_THRESHOLD: int = 500  # wallSignal at which a wall is certainly not the hill [0, 4095] (thesis 3.2.4)
     BACKUP_DISTANCE: int = 25  # mm backed up after a bump [1, 1000] (thesis 3.2.4)
@@ -153,7 +153,9 @@ statechart:
           leftWheelSpeed = -TURN_SPEED
           rightWheelSpeed = TURN_SPEED
         transitions:
-          # thesis 3.2.4 Bump Turn: "to Turn if the analog wall signal is greater or equal to 500"
+          # thesis 3.2.4 Bump Turn: "to Turn if the analog wall signal is greater or equal to 500";
+          # the obstacle is marked where the wall sensor now sees it (heading + WALL_SENSOR_ANGLE), the
+          # point the turn was made for (3.2.1 "apparent location"), not straight ahead.
           - target: Turn
             guard: wallSignal >= WALL_THRESHOLD
             priority: 1

@@ -5,6 +5,7 @@ from __future__ import annotations
 import html
 import shutil
 from pathlib import Path
+from typing import Any
 
 import pydot
 
@@ -42,7 +43,7 @@ def _node(node: Node) -> pydot.Node:
     if node.kind == "initial":
         return pydot.Node(node.id, shape="point", width="0.14", style="filled", fillcolor="black", label="")
     colour, fill = _COVER.get(node.coverage or "", ("#37474f", "#fffde7"))
-    attrs: dict[str, str] = dict(fontname=_FONT, color=colour, fillcolor=fill, tooltip=_tooltip(node.tooltip))
+    attrs: dict[str, Any] = dict(fontname=_FONT, color=colour, fillcolor=fill, tooltip=_tooltip(node.tooltip))
     if node.coverage == "uncovered":
         attrs["style"] = '"rounded,filled,dashed"'
     if node.kind in ("shallow_history", "deep_history"):
@@ -82,12 +83,12 @@ def _cluster(cluster: Cluster) -> pydot.Cluster:
     for node in cluster.nodes:
         sub.add_node(_node(node))
     for child in cluster.clusters:
-        sub.add_subgraph(_cluster(child))
+        sub.add_subgraph(_cluster(child))  # type: ignore[arg-type]  # pydot's hint says Subgraph; it takes a Cluster
     return sub
 
 
 def _edge(edge: Edge) -> pydot.Edge:
-    attrs: dict[str, str] = dict(fontname=_FONT, fontsize="9", color="#37474f", arrowsize="0.7")
+    attrs: dict[str, Any] = dict(fontname=_FONT, fontsize="9", color="#37474f", arrowsize="0.7")
     if edge.label:
         text = edge.label.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
         attrs["label"] = f'"{text}"'
@@ -118,7 +119,7 @@ def to_dot(graph: ChartGraph, *, rankdir: str = "TB") -> pydot.Dot:
         newrank="true",
     )
     dot.set_node_defaults(fontname=_FONT, fontsize="11")
-    dot.add_subgraph(_cluster(graph.top))
+    dot.add_subgraph(_cluster(graph.top))  # type: ignore[arg-type]  # pydot's hint says Subgraph; it takes a Cluster
     for edge in graph.edges:
         dot.add_edge(_edge(edge))
     return dot
@@ -145,7 +146,7 @@ def write_dot(graph: ChartGraph, path: Path, *, rankdir: str = "TB") -> None:
             file=path,
         )
     try:
-        data = dot.create(format=fmt, prog="dot")
+        data: bytes = dot.create(format=fmt, prog="dot")  # type: ignore[assignment]  # hinted str, returns bytes
     except Exception as exc:  # pydot raises bare exceptions with Graphviz's stderr
         raise RenderError(
             f"Graphviz failed: {str(exc).strip().splitlines()[-1] if str(exc).strip() else exc}", file=path

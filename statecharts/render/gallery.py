@@ -65,7 +65,8 @@ def write_gallery(out_dir: Path = DEFAULT_DIR) -> list[Path]:
         if not graphs:
             raise ChartError("Graphviz could not read the generated DOT", file=dot_path)
         try:
-            png_path.write_bytes(graphs[0].create(format="png", prog="dot"))
+            # pydot hints create() -> str; it returns the image bytes
+            png_path.write_bytes(graphs[0].create(format="png", prog="dot"))  # type: ignore[arg-type]
         except FileNotFoundError as exc:
             raise ChartError("Graphviz 'dot' not found; install it with: apt-get install graphviz") from exc
         info = PngImagePlugin.PngInfo()

@@ -177,7 +177,10 @@ def build_graph(
             anchor[name] = start.id
         for child in s.children:
             part = visit(child, region=s.kind == "orthogonal")
-            (cluster.clusters if isinstance(part, Cluster) else cluster.nodes).append(part)
+            if isinstance(part, Cluster):
+                cluster.clusters.append(part)
+            else:
+                cluster.nodes.append(part)
         if name not in anchor:  # orthogonal: attach to the first region's anchor
             first = s.children[0]
             anchor[name] = anchor.get(first, ids[first])
@@ -188,7 +191,7 @@ def build_graph(
         top = Cluster("cluster_" + ids[model.root], model.root, nodes=[top])
     graph = ChartGraph(model.name, top)
     for s in model.states.values():
-        if s.kind == "compound" and s.initial in model.states:
+        if s.kind == "compound" and s.initial is not None and s.initial in model.states:
             graph.edges.append(
                 Edge(
                     anchor[s.name],

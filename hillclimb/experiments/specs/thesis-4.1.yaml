@@ -3,7 +3,7 @@
 name: thesis-4.1
 description: "Thesis Table 4.1: angle size in Navigation and Hill Climb 1 and 3"
 controller:
-  kind: c           # the generated C controller (same trace as sismic, ~5x faster); --controller sismic
+  kind: c           # the generated C controller (same trace as sismic, ~25x faster); --controller sismic
 base:
   CELL_SIZE: 350
   DRIVE_SPEED: 40
@@ -17,4 +17,4 @@ start_jitter:
   position_sd: 0.02     # m
   heading_sd_deg: 2.0
 max_time: 7200          # s
-batch: 10
+batch: 25              # seeds per task: 4 tasks per (setting, world), 40 per table (benchmarks/sweep_speed.py)
