@@ -31,7 +31,8 @@ def run_world(name: str, *, seeds: list[int], max_time: float, controller: str, 
     results = run_missions(world, ctl, seeds=seeds, max_time=max_time, start_poses=poses, faults=faults)
     wall = time.perf_counter() - t0
     counts = Counter(r.outcome for r in results)
-    found = [r.search_time for r in results if r.search_time is not None]
+    # a false hill (tilt read off the ramp, thesis 4.3) has a search time but found nothing
+    found = [r.search_time for r in results if r.search_time is not None and r.outcome != "false_hill"]
     median = f"{statistics.median(found):.1f} s" if found else "-"
     print(f"{name}: {len(seeds)} runs, hill found {len(found)}/{len(seeds)}, median search {median}, "
           f"outcomes {dict(sorted(counts.items()))}  [{wall:.0f} s wall]")

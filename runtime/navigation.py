@@ -52,10 +52,12 @@ NAVIGATION_FUNCTIONS: dict[str, FunctionSignature] = {
              "Increment the grid cells of the straight track of |distance_mm| from (x0, y0) at heading_deg, "
              "never over -1 (thesis 3.2.1, Figure 3.2); returns the number of cells incremented."),
         _sig("mark_obstacle", "x: float, y: float, heading_deg: float", "bool",
-             "Set to -1 the cell OBSTACLE_DISTANCE mm from the robot at (x, y) along heading_deg "
-             "(the apparent obstacle position, thesis 3.2.1); False when it is off the grid."),
+             "Set to -1 the cell a ray along heading_deg reads at OBSTACLE_DISTANCE mm: step "
+             "max(1, round(OBSTACLE_DISTANCE * |dominant component| / CELL_SIZE)) from the centre of the "
+             "robot's cell (the apparent obstacle position, thesis 3.2.1); False when it is off the grid."),
         _sig("choose_heading", "x: float, y: float, blocked_heading_deg: float", "float",
-             "The heading (deg in (-180, 180], one of N_DIRECTIONS) with the lowest ray score from (x, y), "
+             "The heading (deg in (-180, 180], one of N_DIRECTIONS) with the lowest ray score from the "
+             "centre of the robot's cell, "
              "skipping the direction nearest blocked_heading_deg (thesis 3.2.2, Figure 3.5)."),
         _sig("hill_detected", "ax: float, ay: float", "bool",
              "ax*ax + ay*ay >= HILL_THRESHOLD (thesis 3.2.3)."),
