@@ -42,8 +42,6 @@ def test_no_heap_in_any_object(src: Path, tmp_path: Path) -> None:
 
 
 def test_windows_dll_exports_the_cdecl_entry_points(src: Path, tmp_path: Path) -> None:
-    if shutil.which(build_module.MINGW_CC) is None:
-        pytest.skip("x86_64-w64-mingw32-gcc absent: install gcc-mingw-w64 (the CI image has it)")
     dll = build(src, target="windows", cache_dir=tmp_path / "cache")
     assert dll.name == "libstatechart.dll"
     assert dll.read_bytes()[:2] == b"MZ"

@@ -9,13 +9,11 @@ from __future__ import annotations
 
 import math
 
-import pytest
-
+import sim.mission as mission
 from runtime.sismic_controller import SismicController
 from runtime.trace_properties import check_trace
-
-load_world = pytest.importorskip("sim.world.builtin").load_world
-mission = pytest.importorskip("sim.mission")
+from sim.interface import PHASE_CLIMB
+from sim.world.builtin import load_world
 
 
 def jittered(world_name: str, seed: int, max_time: float):
@@ -54,3 +52,27 @@ def test_batch_runs_are_independent_robots() -> None:
     assert [r.outcome for r in results] == ["timeout", "timeout"]
     assert ctl.navigation[0].grid is not ctl.navigation[1].grid
     assert ctl.states()[0] == ctl.states()[1]  # clean sensors: the same mission
+
+
+def test_at_100_mm_s_a_collision_in_test_for_hill_is_taken_for_the_hill() -> None:
+    # Thesis 4.3: "at this speed, the acceleration when colliding with an obstacle will be so big that
+    # the control algorithm believes it has found the hill". Test for Hill drives at 50 mm/s; the 30 ms
+    # collision deceleration reads as ax² + ay² ≈ 0.029 ≥ 0.02 on flat ground.
+    world = load_world("nhc3")
+    result = mission.run_missions(world, SismicController(1, params={"DRIVE_SPEED": "100"}), seeds=[1],
+                                  max_time=300.0, record=True)[0]
+    assert result.outcome == "false_hill"
+    trace = result.trace
+    states = trace.states()
+    k = states.index("Climb Hill")  # the tick whose inputs made the search machine take the hill
+    assert states[k - 1] == "Test for Hill" and trace.pose[k, 4] == 0  # on the floor
+    assert trace.phase[k + 1] == PHASE_CLIMB
+    tilt = trace.inputs["accelX"][k] ** 2 + trace.inputs["accelY"][k] ** 2
+    assert tilt >= 0.02
+    assert result.collisions >= 1
+
+
+def test_at_40_mm_s_the_same_start_finds_no_false_hill() -> None:
+    world = load_world("nhc3")
+    result = mission.run_missions(world, SismicController(1), seeds=[1], max_time=300.0)[0]
+    assert result.outcome != "false_hill"

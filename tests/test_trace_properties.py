@@ -9,9 +9,8 @@ import pytest
 
 from runtime.sismic_controller import SismicController
 from runtime.trace_properties import PROPERTIES, check_trace
-
-load_world = pytest.importorskip("sim.world.builtin").load_world
-run_missions = pytest.importorskip("sim.mission").run_missions
+from sim.mission import run_missions
+from sim.world.builtin import load_world
 
 
 @pytest.fixture(scope="module")
