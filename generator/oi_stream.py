@@ -117,7 +117,7 @@ def encode_frames(raw: np.ndarray, frames: np.ndarray, moves: np.ndarray, bools:
                 f[bits[k, 1]] |= bits[k, 2]
         total = 0
         for k in range(FRAME_SIZE - 1):
-            total += f[k]
+            total += int(f[k])  # a Python int: uint8 arithmetic would wrap without numba
         f[FRAME_SIZE - 1] = (256 - total % 256) % 256
 
 

@@ -29,8 +29,11 @@ class SimConfig:
     :param dt: control period, s (CyberSim calls the controller every 15 ms).
     :param substeps: physics sub-steps per control period.
     :param max_wheel_speed: wheel command limit, mm/s (SPEC §3: ±500).
-    :param wheel_accel: wheel acceleration limit, m/s² (1 m/s² keeps starts/stops at 0.0104 g², well
-        under the 0.02 hill threshold).
+    :param wheel_accel: wheel acceleration limit, m/s². 0.5 m/s² (0.051 g) keeps starts and stops far
+        under the 0.02 g² hill threshold on the floor, and keeps the start of Drive Down on the 11.17°
+        ramp detected as hill: facing downhill accelX = −sin θ + a/g, so with 1 m/s² it read
+        −0.09 g (0.012 g²) and ended the mission at the top at 60–80 mm/s, which the thesis's CyberSim
+        runs at those speeds did not show (Table 4.3).
     :param contact_decel_time: time over which a collision stops the robot's normal velocity, s; this
         deceleration shows in the accelerometer (thesis 4.3: the 100 mm/s false hill).
     :param max_step: highest step a wheel can climb (the ramp's low end), m.
@@ -55,7 +58,7 @@ class SimConfig:
     dt: float = 0.015
     substeps: int = 1
     max_wheel_speed: float = 500.0
-    wheel_accel: float = 1.0
+    wheel_accel: float = 0.5
     contact_decel_time: float = 0.03
     max_step: float = 0.015
     body_clearance: float = 0.015

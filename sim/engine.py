@@ -224,7 +224,8 @@ class Simulator:
         self.cfg = self.config.kernel_array(max_ticks=self.max_ticks)
         self.fault_array = self.faults.as_array()
         self.presses = self.config.press_intervals()
-        self.noise = NoiseSource(self.seeds, enabled=not self.faults.is_clean)
+        self.noise = NoiseSource(self.seeds, enabled=not self.faults.is_clean,
+                                 wall_corr=self.faults.wall_correlation(self.config.dt))
         self.state = np.zeros((self.n, S_SIZE))
         self.state[:, S_U] = [p.x for p in poses]
         self.state[:, S_V] = [p.y for p in poses]

@@ -1,13 +1,40 @@
 """Sensor fault profiles (thesis 4.4), seeded per robot.
 
-The thesis observed in CyberSim: bumpers that fire with no obstacle ahead but one close *behind*,
-a wall IR sensor whose detection distance "varies significantly", wheel-drop sensors that sometimes
-miss a wheel in the air, and a noisy accelerometer (3.2.3: "the z variable seems to be very noisy").
+The ``thesis`` profile models each fault the thesis reports, at the rate its wording implies. It was
+first built with every fault firing per 15 ms tick, which found the hill in 1 of 80 runs (C
+controller, 40 mm/s, 40 jittered seeds in nhc1 and nhc3) where the thesis "managed to find the hill
+in the majority of the experiments" (4.4). Each fault had its own way of breaking the controller:
+
+* **Spurious bumps** — "there have been a number of occasions on which the control algorithm received
+  a true value on one of its bumpers while there was no obstacle in front of it ... in all of these
+  cases the robot did have an obstacle right behind it". A few occasions over the whole study make
+  it a rare event: ``spurious_bump_rate`` = 2e-4 per tick (≈ one per 75 s spent within
+  ``spurious_bump_range`` = 5 cm of an obstacle behind), one reading long. At 0.05 per tick it fired
+  every 0.3 s; Bump Backup backs *towards* the obstacle behind, which kept it firing: ``stuck``.
+* **Wall IR range** — "the distance at which this sensor detects obstacles seems to vary
+  significantly": the apparent distance is scaled by ``exp(wall_range_sd · z)`` with ``z`` a
+  unit-variance Gauss–Markov process of correlation time ``wall_range_time`` (10 s ≈ longer than one
+  approach to a wall at 40 mm/s, so it is the *distance* that varies, from approach to approach).
+  White noise per tick (the first version) made the boolean ``wall`` flicker near its threshold, so
+  Test for Hill fell back to Drive at full speed into the wall: ``false_hill`` from the impact.
+  An IR sensor reflects off the same surface at the same angle from one 15 ms sample to the next,
+  so its error is correlated in time.
+* **Wheel drops** — "the control algorithm did not always receive the correct value ... Luckily,
+  this does not occur very often": ``missed_wheeldrop_rate`` = 2 % of the ticks with a wheel in the
+  air read it as on the ground (the controllers do not read wheel drops; this only shows in traces).
+* **Accelerometer** — 3.2.3: "the value of the z variable seems to be very noisy", which is why the
+  thesis uses x² + y² instead: z gets 0.03 g, x and y a tenth of it, 0.003 g. The climb's up-direction
+  search stops at the first reading that is not a new maximum (3.3.3), and while turning at 50 mm/s
+  on the 11° ramp accelX changes by ≲ 0.0011 g per tick, so even this little noise often ends the
+  search at once: the robot climbs in the direction it came in, and a diagonal entry (more common
+  with the IR range varying) ends at a side edge — the thesis's climbs failed in several runs (the
+  ``*`` of Tables 4.1–4.3). At 0.01 g (the first version) nearly every climb failed.
 
 Each robot draws its own random numbers from ``numpy.random.default_rng(SeedSequence([seed, 0xFA]))``
 in blocks of :data:`BLOCK` ticks, so a robot's noise depends only on its seed, never on the batch.
 Per tick and robot the engine reads :data:`CHANNELS` numbers: three standard normals for the
-accelerometer, one normal for the IR range factor, and three uniforms (spurious bump, which bumper,
+accelerometer, the IR range process (unit variance, lag-one correlation ``wall_correlation(dt)``,
+filtered on from a standard normal per tick), and three uniforms (spurious bump, which bumper,
 missed wheel drop).
 """
 
@@ -18,6 +45,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.signal import lfilter
 
 from hillclimb.errors import SimulationError
 
@@ -34,7 +62,8 @@ class FaultProfile:
     :param spurious_bump_rate: per-tick probability of a false bumper reading while an obstacle is
         within ``spurious_bump_range`` behind the robot (rear half of the body).
     :param spurious_bump_range: gap between the body and an obstacle behind that triggers it, m.
-    :param wall_range_sd: per-tick log-normal spread of the wall IR's apparent distance (0.25 ≈ ±25 %).
+    :param wall_range_sd: log-normal spread of the wall IR's apparent distance (0.25 ≈ ±25 %).
+    :param wall_range_time: correlation time of that spread, s (0 = independent every tick).
     :param missed_wheeldrop_rate: per-tick probability that a wheel in the air reads as on the ground.
     """
 
@@ -44,6 +73,7 @@ class FaultProfile:
     spurious_bump_rate: float = 0.0
     spurious_bump_range: float = 0.05
     wall_range_sd: float = 0.0
+    wall_range_time: float = 0.0
     missed_wheeldrop_rate: float = 0.0
 
     def __post_init__(self) -> None:
@@ -65,17 +95,23 @@ class FaultProfile:
         if name == "clean":
             return cls()
         if name == "thesis":
-            return cls(name="thesis", accel_noise_sd=0.01, accel_z_noise_sd=0.03, spurious_bump_rate=0.05,
-                       spurious_bump_range=0.05, wall_range_sd=0.25, missed_wheeldrop_rate=0.1)
+            # rates and their thesis quotes: see the module docstring
+            return cls(name="thesis", accel_noise_sd=0.003, accel_z_noise_sd=0.03, spurious_bump_rate=2e-4,
+                       spurious_bump_range=0.05, wall_range_sd=0.25, wall_range_time=10.0,
+                       missed_wheeldrop_rate=0.02)
         raise SimulationError(f"unknown fault profile {name!r} (known: clean, thesis)", field="faults")
 
     @property
     def is_clean(self) -> bool:
         return all(getattr(self, f.name) == 0 for f in dataclasses.fields(self)
-                   if f.name not in ("name", "spurious_bump_range"))
+                   if f.name not in ("name", "spurious_bump_range", "wall_range_time"))
 
     def to_dict(self) -> dict[str, float | str]:
         return dataclasses.asdict(self)
+
+    def wall_correlation(self, dt: float) -> float:
+        """Lag-one correlation of the IR range process for control period ``dt`` (s)."""
+        return math.exp(-dt / self.wall_range_time) if self.wall_range_time > 0 else 0.0
 
     def as_array(self) -> np.ndarray:
         """The rates in the order the kernels read them."""
@@ -89,10 +125,18 @@ def resolve(faults: FaultProfile | str) -> FaultProfile:
 
 
 class NoiseSource:
-    """Per-robot random blocks: ``block`` is ``(n, BLOCK, CHANNELS)``; refilled when used up."""
+    """Per-robot random blocks: ``block`` is ``(n, BLOCK, CHANNELS)``; refilled when used up.
 
-    def __init__(self, seeds: list[int], *, enabled: bool) -> None:
+    :param wall_corr: lag-one correlation of channel 3 (0: a fresh standard normal every tick).
+    """
+
+    def __init__(self, seeds: list[int], *, enabled: bool, wall_corr: float = 0.0) -> None:
+        if not 0.0 <= wall_corr < 1.0:
+            raise SimulationError(f"expected a correlation in [0, 1), got {wall_corr!r}", field="wall_corr")
         self.enabled = enabled
+        self.wall_corr = wall_corr
+        # filter state per robot; None until the first block (which starts the process stationary)
+        self._wall_state: np.ndarray | None = None
         self._rngs = [np.random.default_rng(np.random.SeedSequence([int(s) & 0xFFFFFFFF, 0xFA]))
                       for s in seeds]
         # a clean profile reads one zero row forever (rates are zero, so zeros change nothing)
@@ -108,7 +152,20 @@ class NoiseSource:
         for i, rng in enumerate(self._rngs):
             self.block[i, :, :4] = rng.standard_normal((BLOCK, 4))
             self.block[i, :, 4:] = rng.random((BLOCK, 3))
+        if self.wall_corr > 0:
+            self._filter_wall()
         self.row = 0
+
+    def _filter_wall(self) -> None:
+        """Turn channel 3 into x[t] = a·x[t-1] + √(1-a²)·e[t] per robot, carried across blocks."""
+        a = self.wall_corr
+        e = self.block[:, :, 3]
+        if self._wall_state is None:
+            # x[0] = e[0]: unit variance from the first tick
+            e[:, 0] /= math.sqrt(1.0 - a * a)
+            self._wall_state = np.zeros((e.shape[0], 1))
+        x, self._wall_state = lfilter([math.sqrt(1.0 - a * a)], [1.0, -a], e, axis=1, zi=self._wall_state)
+        self.block[:, :, 3] = x
 
     def take(self) -> int:
         """The row index to use this tick (refilling first when the block is used up)."""

@@ -11,7 +11,8 @@
   gap ``b`` gives ``g = 0.042 + √2·b``: 1668 when touching the bumper, ≈ 500 at
   b = 7 cm (the thesis's "obstacle close" threshold), ≈ 150 at b = 19 cm (the default boolean
   ``wall`` threshold, ``SimConfig.wall_threshold``). The ``thesis`` fault profile scales ``g`` by a
-  per-tick log-normal factor (thesis 4.4: the detection distance "varies significantly").
+  slowly varying log-normal factor (thesis 4.4: the detection distance "varies significantly"; see
+  :mod:`sim.faults`).
 * **Cliff sensors** (left, front-left, front-right, right) — depth ``d`` of the ground below the
   sensor point relative to the robot's surface (off a ramp's side or top edge: the ramp's height
   there; elsewhere 0). ``cliff* = d > cliff_depth``; signal = ``round(1500 · max(0, 1 − d / 0.05))``

@@ -24,11 +24,11 @@ def jittered(world_name: str, seed: int, max_time: float):
 
 
 def test_nhc3_finds_climbs_and_descends_the_hill() -> None:
-    # jitter seed 18: hill found at ~108.6 s, mission complete at ~368 s (thesis: 1453* s)
-    result = jittered("nhc3", 18, 500.0)
+    # jitter seed 3: hill found at ~111.8 s, mission complete at ~391.7 s (thesis: 1453* s)
+    result = jittered("nhc3", 3, 500.0)
     assert result.outcome == "success"
     assert result.search_time is not None and 100.0 < result.search_time < 120.0
-    assert result.search_time < result.mission_time < 400.0
+    assert result.search_time < result.mission_time < 420.0
     assert check_trace(result.trace) == []
     states = set(result.trace.states())
     assert {"Drive", "Test for Hill", "Turn", "Search Up Right", "Drive Up", "Turn Down", "Drive Down",
@@ -36,11 +36,11 @@ def test_nhc3_finds_climbs_and_descends_the_hill() -> None:
 
 
 def test_nhc1_finds_the_hill_after_walls_and_bumps() -> None:
-    # jitter seed 25: hill found at ~780 s, mission complete at ~985 s (thesis: 655.8* s). Before the
+    # jitter seed 32: hill found at ~430 s, mission complete at ~581 s (thesis: 655.8* s). Before the
     # obstacle-marking fix every NHC1 run ended "stuck" in a two-heading cycle against a wall.
-    result = jittered("nhc1", 25, 1100.0)
+    result = jittered("nhc1", 32, 800.0)
     assert result.outcome == "success"
-    assert result.search_time is not None and 700.0 < result.search_time < 860.0
+    assert result.search_time is not None and 400.0 < result.search_time < 460.0
     assert check_trace(result.trace) == []
     states = set(result.trace.states())
     assert {"Bump Backup", "Bump Turn", "Turn", "Test for Hill", "Done"} <= states

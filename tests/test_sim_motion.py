@@ -14,20 +14,25 @@ from sim.robot import BODY_RADIUS, WHEEL_TRACK, wall_ray_body_exit
 from sim.world.model import StartPose
 
 
+#: the wheel acceleration limit every hand computation below uses (SimConfig default, m/s²)
+A = SimConfig().wheel_accel
+
+
 def run(world, ctl, *, seconds, config=None):  # type: ignore[no-untyped-def]
     return run_missions(world, ctl, seeds=[0], config=config, max_time=seconds, record=True)[0]
 
 
 def test_straight_drive_distance_includes_the_acceleration_ramp() -> None:
-    # 333 ticks of 15 ms = 4.995 s at 200 mm/s, minus the ramp: v²/(2a) = 0.2² / 2 = 0.02 m
+    # 333 ticks of 15 ms = 4.995 s at 200 mm/s, minus the ramp: v²/(2a) (0.04 m at 0.5 m/s²)
     res = run(open_world(), script(drive(200)), seconds=333 * 0.015)
-    expected = 0.2 * 4.995 - 0.02
+    ramp = 0.2**2 / (2 * A)
+    expected = 0.2 * 4.995 - ramp
     assert res.outcome == "timeout"
     assert res.distance == pytest.approx(expected, abs=1e-9)
     final = res.trace.inputs[-1]
     # the trace's last row is the inputs of tick 332; its odometry sums the displacements so far
-    assert res.trace.pose[-1, 0] == pytest.approx(0.2 * 4.98 - 0.02, abs=1e-9)
-    travelled_mm = round(1000 * (0.2 * 4.98 - 0.02))
+    assert res.trace.pose[-1, 0] == pytest.approx(0.2 * 4.98 - ramp, abs=1e-9)
+    travelled_mm = round(1000 * (0.2 * 4.98 - ramp))
     assert int(res.trace.inputs["distance"].sum()) == final["netDistance"] == travelled_mm
 
 
@@ -37,7 +42,7 @@ def test_turn_in_place_angle() -> None:
     res = run(open_world(), script((1e9, -100, 100, 0), dt=0.01), seconds=3.0, config=config)
     rows = res.trace
     heading = rows.pose[-1, 3]  # pose of tick 299 = after 2.99 s
-    expected = (2 * 0.1 * 2.99 - 2 * 0.1**2 / 2) / WHEEL_TRACK
+    expected = (2 * 0.1 * 2.99 - 2 * 0.1**2 / (2 * A)) / WHEEL_TRACK
     assert math.remainder(heading - expected, 2 * math.pi) == pytest.approx(0.0, abs=1e-9)
     assert rows.pose[-1, 0] == pytest.approx(0.0, abs=1e-12)
     assert res.distance == pytest.approx(0.0, abs=1e-12)

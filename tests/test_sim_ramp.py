@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from test_sim_support import RAMP_LENGTH, RAMP_WIDTH, TILT, drive, ramp_point, ramp_world, script, wall_world
 
+from sim.config import SimConfig
 from sim.interface import PHASE_SEARCH
 from sim.mission import run_missions
 from sim.robot import BODY_RADIUS
@@ -75,9 +76,10 @@ def test_driving_up_across_the_low_end_and_the_front_cliffs_at_the_top_edge() ->
 def test_driving_off_the_top_edge_falls() -> None:
     res = run(ramp_world(), script(drive(200)), seconds=60.0)
     assert res.outcome == "fell"
-    # the centre went over the top edge: 0.5 m to the foot + 2 m of slope at 0.2 m/s, plus 0.1 s lost
-    # accelerating (0.02 m at 1 m/s²)
-    assert res.mission_time == pytest.approx((0.5 + RAMP_LENGTH) / 0.2 + 0.1, abs=0.02)
+    # the centre went over the top edge: 0.5 m to the foot + 2 m of slope at 0.2 m/s, plus the time lost
+    # accelerating: v / (2a) (0.2 s at 0.5 m/s²)
+    lost = 0.2 / (2 * SimConfig().wheel_accel)
+    assert res.mission_time == pytest.approx((0.5 + RAMP_LENGTH) / 0.2 + lost, abs=0.02)
 
 
 def test_wheel_drop_and_fall_off_the_side() -> None:
@@ -136,8 +138,9 @@ def test_collision_deceleration_reads_as_tilt_only_at_50_mm_s(speed: int, reads_
     assert a2[hit] == pytest.approx(expected, rel=1e-6) and a2[hit + 1] == pytest.approx(expected, rel=1e-6)
     assert a2[hit + 2:].max() == 0.0
     assert bool(a2.max() >= 0.02) is reads_as_tilt
-    # the slowdown from twice the speed (1 m/s²: 0.0104 g²) never reads as tilt
-    assert a2[:hit].max() == pytest.approx((1.0 / 9.80665) ** 2, rel=1e-6)
+    # the slowdown from twice the speed (the wheel acceleration limit: 0.0026 g² at 0.5 m/s²) never
+    # reads as tilt
+    assert a2[:hit].max() == pytest.approx((SimConfig().wheel_accel / 9.80665) ** 2, rel=1e-6)
 
 
 def test_a_box_lying_on_the_ramp_blocks_a_robot_on_the_ramp() -> None:

@@ -76,7 +76,8 @@ def test_fell_timeout_stuck_and_error() -> None:
 
     err = one(open_world(), Broken(1))
     assert err.outcome == "error" and "ZeroDivisionError: boom" in err.detail
-    assert err.mission_time == pytest.approx(0.1 / 0.2 + 0.5 * 0.2, abs=0.05)
+    # 100 mm at 200 mm/s, plus the time lost accelerating: v / (2a)
+    assert err.mission_time == pytest.approx(0.1 / 0.2 + 0.2 / (2 * SimConfig().wheel_accel), abs=0.05)
 
 
 def box_world() -> World:

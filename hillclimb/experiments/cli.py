@@ -38,6 +38,9 @@ def register(app: typer.Typer) -> None:
         controller: Annotated[
             str | None, typer.Option("--controller", help="Override: sismic, c, bounce.")
         ] = None,
+        faults: Annotated[
+            str | None, typer.Option("--faults", help="Override the sensor fault profile: clean, thesis.")
+        ] = None,
         quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress bar.")] = False,
     ) -> None:
         """Run a parameter sweep; resumes where a stopped sweep left off."""
@@ -46,7 +49,9 @@ def register(app: typer.Typer) -> None:
 
         if scheduler is not None and dask_local:
             raise ExperimentError("give either --scheduler or --dask-local", field="--scheduler")
-        loaded = load_spec(spec).with_overrides(seeds=seeds, max_time=max_time, controller=controller)
+        loaded = load_spec(spec).with_overrides(
+            seeds=seeds, max_time=max_time, controller=controller, faults=faults
+        )
         summary = run_sweep(
             loaded, db=output, workers=workers, scheduler=scheduler, dask_local=dask_local, progress=not quiet
         )

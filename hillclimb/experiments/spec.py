@@ -139,10 +139,19 @@ class ExperimentSpec:
         return json.dumps(data, sort_keys=True)
 
     def with_overrides(
-        self, *, seeds: int | None = None, max_time: float | None = None, controller: str | None = None
+        self,
+        *,
+        seeds: int | None = None,
+        max_time: float | None = None,
+        controller: str | None = None,
+        faults: str | None = None,
     ) -> ExperimentSpec:
-        """The spec with the CLI's ``--seeds N`` / ``--max-time`` / ``--controller`` applied."""
+        """The spec with the CLI's ``--seeds N`` / ``--max-time`` / ``--controller`` / ``--faults`` applied."""
         out = self
+        if faults is not None:
+            if faults not in ("clean", "thesis"):
+                raise ExperimentError(f"expected clean or thesis, got {faults!r}", field="--faults")
+            out = replace(out, faults=faults)
         if seeds is not None:
             if seeds < 1:
                 raise ExperimentError(f"expected a positive number of seeds, got {seeds}", field="--seeds")

@@ -11,8 +11,9 @@ grid:
   CELL_SIZE: [100, 250, 350, 500, 750]
 worlds: [nhc1, nhc3]
 seeds: 100
-# CyberSim's sensor quirks the thesis met (4.4); a small start jitter makes the runs differ.
-faults: thesis
+# Clean sensors: the simulator's physics is deterministic, the small start jitter makes runs differ.
+# `--faults thesis` reruns with the sensor quirks of thesis 4.4 (docs: README, Experiments).
+faults: clean
 start_jitter:
   position_sd: 0.02     # m
   heading_sd_deg: 2.0
