@@ -13,7 +13,6 @@ from sim.mission import run_missions
 from sim.robot import BODY_RADIUS, WHEEL_TRACK, wall_ray_body_exit
 from sim.world.model import StartPose
 
-
 #: the wheel acceleration limit every hand computation below uses (SimConfig default, m/s²)
 A = SimConfig().wheel_accel
 
