@@ -146,7 +146,7 @@ class ExperimentSpec:
         controller: str | None = None,
         faults: str | None = None,
     ) -> ExperimentSpec:
-        """The spec with the CLI's ``--seeds N`` / ``--max-time`` / ``--controller`` / ``--faults`` applied."""
+        """The spec with the CLI overrides (``--seeds``, ``--max-time``, ``--controller``, ``--faults``)."""
         out = self
         if faults is not None:
             if faults not in ("clean", "thesis"):
