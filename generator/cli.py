@@ -52,9 +52,9 @@ def generate_command(
     lab_headers: LabHeaders = None,
 ) -> None:
     """Generate the portable C controller (CyberSim libstatechart interface, SPEC §4) from a chart."""
-    from sim.cli import parse_params
+    from statecharts.declarations import parse_param_assignments
 
-    params = parse_params(param)
+    params = parse_param_assignments(param or [])
     if not chart.is_file():
         raise GenerationError("no such chart file", file=chart, field="CHART")
     headers = check_lab_headers(lab_headers) if lab_headers is not None else []
@@ -106,7 +106,7 @@ def equivalence_command(
 ) -> None:
     """Run sismic and C back to back on the same inputs; print a summary or the first divergence."""
     from generator.equivalence import EquivalenceCase, run_cases
-    from sim.cli import parse_params
+    from statecharts.declarations import parse_param_assignments
 
     profiles = [f.strip() for f in faults.split(",") if f.strip()]
     for name in profiles:
@@ -119,7 +119,7 @@ def equivalence_command(
     cases = [EquivalenceCase(world=w, faults=f, seed=seed) for w in names for f in profiles]
     cases += [EquivalenceCase(world=f"generated:{g}", faults=f, seed=seed)
               for g in range(1, generated + 1) for f in profiles]
-    reports = run_cases(cases, chart=chart, params=parse_params(param), max_time=max_time,
+    reports = run_cases(cases, chart=chart, params=parse_param_assignments(param or []), max_time=max_time,
                         progress=lambda r: typer.echo(r.summary()))
     bad = [r for r in reports if not r.equivalent]
     ticks = sum(r.ticks for r in reports)

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from hillclimb.errors import ParameterError, SimulationError
+from hillclimb.errors import SimulationError
 
 if TYPE_CHECKING:
     from collections.abc import Callable
@@ -35,17 +35,6 @@ class FaultName(StrEnum):
 class Odometry(StrEnum):
     thesis = "thesis"
     lab = "lab"
-
-
-def parse_params(items: list[str] | None) -> dict[str, str]:
-    """``["NAME=VALUE", ...]`` → dict; the values are typed later against the chart's declarations."""
-    params: dict[str, str] = {}
-    for item in items or []:
-        name, sep, value = item.partition("=")
-        if not sep or not name.strip() or not value.strip():
-            raise ParameterError(f"expected NAME=VALUE, got {item!r}", field="--param")
-        params[name.strip()] = value.strip()
-    return params
 
 
 def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
@@ -105,8 +94,9 @@ def run(
     from sim.controllers import create_controller
     from sim.mission import run_missions
     from sim.world.builtin import load_world
+    from statecharts.declarations import parse_param_assignments
 
-    params = parse_params(param)
+    params = parse_param_assignments(param or [])
     if plot is not None:
         _check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
     if trace is not None:

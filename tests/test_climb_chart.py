@@ -2,39 +2,18 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
 import pytest
+from chart_bench import ChartBench
 from sismic.exceptions import PreconditionError
 
-from runtime.sismic_controller import SismicController
-from sim.interface import empty_inputs
-
-CHART = Path(__file__).resolve().parent.parent / "statecharts" / "charts" / "climb.yaml"
 TILT = 0.19  # accelX on the ramp facing up: sin(11 deg)
 
 
-class Bench:
-    """One robot running ``climb.yaml`` with contracts on; inputs are sticky between ticks."""
+class Bench(ChartBench):
+    """One robot running ``climb.yaml`` (see ``tests/chart_bench.py``)."""
 
-    def __init__(self) -> None:
-        self.ctl = SismicController(1, chart=CHART, contracts=True)
-        self.inputs = empty_inputs(1)
-
-    def tick(self, **values: float) -> str:
-        for name, value in values.items():
-            self.inputs[name] = value
-        self.ctl.step(self.inputs, np.ones(1, dtype=bool))
-        return self.ctl.states()[0]
-
-    @property
-    def ctx(self) -> dict:
-        return self.ctl.contexts[0]
-
-    @property
-    def wheels(self) -> tuple[int, int]:
-        return int(self.ctl._left[0]), int(self.ctl._right[0])
+    def __init__(self, **params: str) -> None:
+        super().__init__("climb.yaml", **params)
 
 
 def search_up(b: Bench) -> None:

@@ -2,39 +2,12 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
+from chart_bench import ChartBench
 
-from runtime.sismic_controller import SismicController
-from sim.interface import PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH, empty_inputs
+from sim.interface import PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH
 
-
-class Bench:
-    """One robot running the default ``controller.yaml`` with contracts on; inputs sticky."""
-
-    def __init__(self) -> None:
-        self.ctl = SismicController(1, contracts=True)
-        self.inputs = empty_inputs(1)
-
-    def tick(self, **values: float) -> str:
-        for name, value in values.items():
-            self.inputs[name] = value
-        self.ctl.step(self.inputs, np.ones(1, dtype=bool))
-        return self.ctl.states()[0]
-
-    def press(self, ticks: int = 3) -> str:
-        """Hold play for ``ticks`` ticks, then release; returns the state after the release tick."""
-        for _ in range(ticks):
-            self.tick(play=1)
-        return self.tick(play=0)
-
-    @property
-    def wheels(self) -> tuple[int, int]:
-        return int(self.ctl._left[0]), int(self.ctl._right[0])
-
-    @property
-    def ctx(self) -> dict:
-        return self.ctl.contexts[0]
+Bench = ChartBench  # the default chart: the complete controller
 
 
 def started() -> Bench:

@@ -2,41 +2,15 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
 import pytest
-
-from runtime.sismic_controller import SismicController
-from sim.interface import empty_inputs
-
-CHART = Path(__file__).resolve().parent.parent / "statecharts" / "charts" / "search.yaml"
+from chart_bench import ChartBench
 
 
-class Bench:
-    """One robot running ``search.yaml`` with contracts on; inputs are sticky between ticks."""
+class Bench(ChartBench):
+    """One robot running ``search.yaml`` (see ``tests/chart_bench.py``)."""
 
     def __init__(self, **params: str) -> None:
-        self.ctl = SismicController(1, chart=CHART, params=params, contracts=True)
-        self.inputs = empty_inputs(1)
-
-    def tick(self, **values: float) -> str:
-        for name, value in values.items():
-            self.inputs[name] = value
-        self.ctl.step(self.inputs, np.ones(1, dtype=bool))
-        return self.ctl.states()[0]
-
-    @property
-    def ctx(self) -> dict:
-        return self.ctl.contexts[0]
-
-    @property
-    def wheels(self) -> tuple[int, int]:
-        return int(self.ctl._left[0]), int(self.ctl._right[0])
-
-    @property
-    def grid(self) -> np.ndarray:
-        return self.ctl.navigation[0].grid.values
+        super().__init__("search.yaml", **params)
 
 
 def test_drive_is_initial_at_drive_speed() -> None:
