@@ -37,43 +37,70 @@ def closest(px: float, py: float, seg: np.ndarray) -> tuple[float, float, float]
 
 
 @njit(cache=True)
+def closest_k(px: float, py: float, segs: np.ndarray, k: int) -> tuple[float, float, float]:
+    """:func:`closest` for row ``k`` of ``segs``, indexed in place (a row view costs reference counting)."""
+    ax, ay, dx, dy = segs[k, 1], segs[k, 2], segs[k, 8], segs[k, 9]
+    t = ((px - ax) * dx + (py - ay) * dy) * segs[k, 10]
+    t = min(1.0, max(0.0, t))
+    cx, cy = ax + t * dx, ay + t * dy
+    return cx, cy, math.hypot(px - cx, py - cy)
+
+
+@njit(cache=True)
 def resolve(state_xy: np.ndarray, segs: np.ndarray, lo: int, hi: int, mx: float, my: float) -> tuple[
         bool, float, float, float]:
     """Push the disc at ``state_xy`` (2,) out of the segments ``lo:hi`` (all ``COLLIDE``); a second
-    pass when the first pushed (corners).
+    pass when the first pushed (corners). See :func:`resolve_xy`.
 
     :param mx: the sub-step's motion vector (before resolution), to get the approach speed.
     :returns: (in contact, approach distance along the deepest normal, normal x, normal y).
     """
+    contact, best, nbx, nby, px, py = resolve_xy(state_xy[0], state_xy[1], segs, lo, hi, mx, my)
+    state_xy[0], state_xy[1] = px, py
+    return contact, best, nbx, nby
+
+
+@njit(cache=True)
+def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: float, my: float) -> tuple[
+        bool, float, float, float, float, float]:
+    """:func:`resolve` on the scalar centre (``px``, ``py``), without an array (no allocation per
+    sub-step); also returns the resolved centre."""
     contact = False
     best, nbx, nby = 0.0, 0.0, 0.0
     reach = BODY_RADIUS + CONTACT_SLOP
     for _ in range(2):
         pushed = False
         for k in range(lo, hi):
-            seg = segs[k]
-            px, py = state_xy[0], state_xy[1]
             # cheap rejection by the segment's bounding box
-            if px + reach < seg[11] or px - reach > seg[12] or py + reach < seg[13] or py - reach > seg[14]:
+            if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
+                    or py - reach > segs[k, 14]):
                 continue
-            cx, cy, d = closest(px, py, seg)
+            cx, cy, d = closest_k(px, py, segs, k)
             if d < reach:
                 contact = True
             if d < BODY_RADIUS:
                 if d > 1e-12:
                     nx, ny = (px - cx) / d, (py - cy) / d
                 else:  # centre on the segment: push along the segment's left normal
-                    ln = math.hypot(seg[8], seg[9])
-                    nx, ny = -seg[9] / ln, seg[8] / ln
-                state_xy[0] = cx + nx * BODY_RADIUS
-                state_xy[1] = cy + ny * BODY_RADIUS
+                    ln = math.hypot(segs[k, 8], segs[k, 9])
+                    nx, ny = -segs[k, 9] / ln, segs[k, 8] / ln
+                px = cx + nx * BODY_RADIUS
+                py = cy + ny * BODY_RADIUS
                 pushed = True
                 approach = -(mx * nx + my * ny)
                 if approach > best:
                     best, nbx, nby = approach, nx, ny
         if not pushed:
             break
-    return contact, best, nbx, nby
+    return contact, best, nbx, nby, px, py
+
+
+#: bounding-box culling margin of the ray cast, m, and the smallest |d × e| it is applied to: a hit
+#: needs the computed t ∈ [0, L] and s ∈ [0, 1]; for |d × e| ≥ RAY_CULL_DEN their rounding error
+#: (≈ 4 ε |w| |e| / |d × e|) is far below the margin for any world under a kilometre, so a segment
+#: whose box is more than the margin away from the box of the ray's remaining reach cannot be hit
+RAY_CULL_MARGIN = 1e-3
+RAY_CULL_DEN = 1e-6
 
 
 @njit(cache=True)
@@ -81,21 +108,31 @@ def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: i
              max_range: float) -> float:
     """Distance along the unit ray (o, d) to the nearest segment of ``lo:hi`` (all ``IR``), or ``inf``."""
     best = math.inf
+    # box of the ray's reach min(best, max_range), widened by the margin; shrinks with each hit
+    reach = max_range
+    bx0, bx1 = min(ox, ox + dx * reach) - RAY_CULL_MARGIN, max(ox, ox + dx * reach) + RAY_CULL_MARGIN
+    by0, by1 = min(oy, oy + dy * reach) - RAY_CULL_MARGIN, max(oy, oy + dy * reach) + RAY_CULL_MARGIN
     for k in range(lo, hi):
-        seg = segs[k]
-        if seg[5] >= ONE_SIDED and dx * seg[6] + dy * seg[7] >= 0:
-            continue
-        ex, ey = seg[8], seg[9]
+        ex, ey = segs[k, 8], segs[k, 9]
         den = dx * ey - dy * ex
+        if (segs[k, 12] < bx0 or segs[k, 11] > bx1 or segs[k, 14] < by0 or segs[k, 13] > by1) \
+                and abs(den) >= RAY_CULL_DEN:
+            continue  # out of reach (see RAY_CULL_MARGIN): t ≥ best, t > max_range or s ∉ [0, 1]
+        # every test is a pure skip, so their order does not matter
+        if segs[k, 5] >= ONE_SIDED and dx * segs[k, 6] + dy * segs[k, 7] >= 0:
+            continue
         if abs(den) < 1e-12:
             continue
-        wx, wy = seg[1] - ox, seg[2] - oy
+        wx, wy = segs[k, 1] - ox, segs[k, 2] - oy
         t = (wx * ey - wy * ex) / den
         if t < 0.0 or t >= best or t > max_range:
             continue
         s = (wx * dy - wy * dx) / den
         if 0.0 <= s <= 1.0:
             best = t
+            reach = t
+            bx0, bx1 = min(ox, ox + dx * reach) - RAY_CULL_MARGIN, max(ox, ox + dx * reach) + RAY_CULL_MARGIN
+            by0, by1 = min(oy, oy + dy * reach) - RAY_CULL_MARGIN, max(oy, oy + dy * reach) + RAY_CULL_MARGIN
     return best
 
 
@@ -110,10 +147,10 @@ def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: i
     behind = False
     reach = BODY_RADIUS + max(BUMP_SLOP, behind_range)
     for k in range(lo, hi):
-        seg = segs[k]
-        if px + reach < seg[11] or px - reach > seg[12] or py + reach < seg[13] or py - reach > seg[14]:
+        if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
+                or py - reach > segs[k, 14]):
             continue
-        cx, cy, d = closest(px, py, seg)
+        cx, cy, d = closest_k(px, py, segs, k)
         if d > reach:
             continue
         rx, ry = cx - px, cy - py

@@ -26,7 +26,7 @@ from numba import njit
 
 from hillclimb.errors import SimulationError
 from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, SimConfig
-from sim.contacts import resolve as resolve_contacts
+from sim.contacts import resolve_xy
 from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
 from sim.kinematics import (
@@ -85,9 +85,10 @@ def _held(presses: np.ndarray, tick: int, button: int) -> int:
 @njit(cache=True)
 def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray,
                  cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
-                 presses: np.ndarray, tick: int) -> None:
-    """3-D pose, odometry report and sensors for the inputs of ``tick``."""
-    frame(st, ramps, pose)
+                 presses: np.ndarray, tick: int) -> tuple[float, float]:
+    """3-D pose, odometry report and sensors for the inputs of ``tick``; returns the cosine and
+    sine of the heading (computed once per tick)."""
+    c, s = frame(st, ramps, pose)
     st[S_X], st[S_Y], st[S_Z] = pose[0, 0], pose[0, 1], pose[0, 2]
     st[S_WH] = math.atan2(pose[1, 1], pose[1, 0])
     st[S_TICK] = tick
@@ -99,7 +100,8 @@ def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.
     rec[i]["distance"] = int(max(-32768.0, min(32767.0, dd)))
     rec[i]["angle"] = int(max(-32768.0, min(32767.0, da)))
     sense(st, pose, segs, bounds, ramps, cfg, faults, noise, rec, i, _held(presses, tick, 0),
-          _held(presses, tick, 1))
+          _held(presses, tick, 1), c, s)
+    return c, s
 
 
 @njit(cache=True)
@@ -122,7 +124,6 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
     """One control period for every running robot, after the controller's step on the inputs of
     ``tick``; fills the inputs of ``tick + 1``. Returns how many robots are still running."""
     pose = np.zeros((4, 3))
-    xy = np.zeros(2)
     nsub = int(cfg[C_SUB])
     dt = cfg[C_DT]
     dt_s = dt / nsub
@@ -152,12 +153,12 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             ch, sh = math.cos(hm), math.sin(hm)
             mx, my = ds * ch, ds * sh
             x0, y0 = st[S_U], st[S_V]
-            xy[0], xy[1] = x0 + mx, y0 + my
-            contact, approach, nx, ny = resolve_contacts(xy, segs, bounds[surf, 0], bounds[surf, 2], mx, my)
-            st[S_U], st[S_V] = xy[0], xy[1]
+            contact, approach, nx, ny, x1, y1 = resolve_xy(x0 + mx, y0 + my, segs, bounds[surf, 0],
+                                                           bounds[surf, 2], mx, my)
+            st[S_U], st[S_V] = x1, y1
             h = st[S_H] + dphi
             st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
-            ddx, ddy = xy[0] - x0, xy[1] - y0
+            ddx, ddy = x1 - x0, y1 - y0
             st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy)
             st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh)
             st[S_ODA] += math.degrees(dphi)
@@ -178,13 +179,13 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
         st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
         st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
         st[S_ACCF] = (st[S_VLIN] - v_before) / dt
-        _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses, tick + 1)
+        c, s = _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses,
+                            tick + 1)
         if st[S_IMPT] > 0.0:
             st[S_IMPT] -= dt  # the window spans at least one sample (it was shown just now)
         over_top = False
         surf = int(st[S_SURF])
         if surf > 0:
-            c, s = math.cos(st[S_H]), math.sin(st[S_H])
             for k in (1, 2):
                 if st[S_U] + c * CLIFF_F[k] - s * CLIFF_L[k] > ramps[surf - 1][R_LEN]:
                     over_top = True

@@ -33,8 +33,9 @@ S_SIZE = 35
 
 
 @njit(cache=True)
-def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> None:
-    """Write the 3-D pose into ``out`` (4, 3): position, forward, left, up (world, unit vectors)."""
+def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> tuple[float, float]:
+    """Write the 3-D pose into ``out`` (4, 3): position, forward, left, up (world, unit vectors);
+    returns the cosine and sine of the heading."""
     surf = int(state[S_SURF])
     c, s = math.cos(state[S_H]), math.sin(state[S_H])
     if surf == 0:
@@ -42,7 +43,7 @@ def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> None:
         out[1, 0], out[1, 1], out[1, 2] = c, s, 0.0
         out[2, 0], out[2, 1], out[2, 2] = -s, c, 0.0
         out[3, 0], out[3, 1], out[3, 2] = 0.0, 0.0, 1.0
-        return
+        return c, s
     r = ramps[surf - 1]
     for k in range(3):
         eu, ev, nk = r[R_EU + k], r[R_EV + k], r[R_N + k]
@@ -50,6 +51,7 @@ def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> None:
         out[1, k] = c * eu + s * ev
         out[2, k] = -s * eu + c * ev  # n × forward, since (e_u, e_v, n) is right-handed
         out[3, k] = nk
+    return c, s
 
 
 @njit(cache=True)

@@ -43,7 +43,6 @@ from sim.config import C_BOTH, C_CLIFF, C_ODO, C_WDROP, C_WTHR
 from sim.contacts import ray_cast, touch_scan
 from sim.kinematics import (
     S_ACCF,
-    S_H,
     S_IMPF,
     S_IMPL,
     S_IMPT,
@@ -91,11 +90,11 @@ def wall_signal(gap: float) -> int:
 @njit(cache=True)
 def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray,
           cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
-          play: int, advance: int) -> None:
-    """Fill ``rec[i]`` from robot state row ``state`` and its 3-D frame ``pose`` (see ``frame``)."""
+          play: int, advance: int, c: float, s: float) -> None:
+    """Fill ``rec[i]`` from robot state row ``state`` and its 3-D frame ``pose`` (see ``frame``);
+    ``c``, ``s``: cosine and sine of the heading (from ``frame``)."""
     surf = int(state[S_SURF])
-    px, py, h = state[S_U], state[S_V], state[S_H]
-    c, s = math.cos(h), math.sin(h)
+    px, py = state[S_U], state[S_V]
     r = rec[i]
     # wall IR: mount 4 cm left of centre, ray 45° forward-right
     ox, oy = px - s * 0.04, py + c * 0.04
