@@ -19,11 +19,16 @@ fi
 
 # Debian packages: graphviz (diagrams), clang (second compiler, libFuzzer), mingw-w64 (Windows DLL),
 # binutils for the DLL export check, libclang-rt for sanitizers.
-DEB_PACKAGES=(graphviz clang gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 make)
+DEB_PACKAGES=(graphviz clang libclang-rt-dev gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 make)
 missing_tools() {
     local out=()
     command -v dot >/dev/null 2>&1 || out+=(graphviz)
     command -v clang >/dev/null 2>&1 || out+=(clang)
+    # clang's sanitizer/libFuzzer runtime is a separate Debian package
+    if ! printf 'int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n) { (void)d; return (int)n * 0; }\n' \
+        | clang -x c -fsanitize=fuzzer,address - -o /dev/null >/dev/null 2>&1; then
+        out+=(libclang-rt-dev)
+    fi
     command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || out+=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64)
     command -v make >/dev/null 2>&1 || out+=(make)
     printf '%s\n' "${out[@]:-}"
