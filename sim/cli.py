@@ -254,12 +254,23 @@ def worlds_generate(
     picture: Annotated[
         Path | None, typer.Option("--picture", help="Also draw the world (.png/.svg).")
     ] = None,
+    family: Annotated[
+        str | None,
+        typer.Option(
+            "--family",
+            help="A kind of the world family: classic, large (8–15 m rooms, many larger blocks), passages "
+            "(interior walls with narrow doorways), cluttered-ramp (1–3 boxes on the ramp), or mixed (the "
+            "kind drawn from the seed). Overrides --width/--depth/--blocks/--box-on-ramp.",
+        ),
+    ] = None,
 ) -> None:
     """Generate a random solvable world (the start can reach the ramp's foot)."""
     from sim.world.format import save_world
     from sim.world.generate import generate_world
 
-    the_world = generate_world(seed=seed, room=(width, depth), n_blocks=blocks, box_on_ramp=box_on_ramp)
+    the_world = generate_world(
+        seed=seed, room=(width, depth), n_blocks=blocks, box_on_ramp=box_on_ramp, family=family
+    )
     output.parent.mkdir(parents=True, exist_ok=True)
     save_world(the_world, output)
     typer.echo(f"wrote {output}")
@@ -269,6 +280,31 @@ def worlds_generate(
         _check_output_suffix(picture, (".png", ".svg", ".pdf"), "--picture")
         save_world_picture(the_world, picture, title=the_world.name)
         typer.echo(f"wrote {picture}")
+
+
+@worlds_app.command("limit")
+def worlds_limit(
+    worlds: Annotated[list[str], typer.Argument(help="Built-in world names or world files.")],
+    as_json: Annotated[bool, typer.Option("--json", help="Print the limits as JSON.")] = False,
+) -> None:
+    """The physical limit of each world's mission: shortest floor path to the ramp's foot, up the fall
+    line to the top edge and back down, at 500 mm/s (a lower bound for any controller's mission time)."""
+    from sim.world.builtin import load_world
+    from sim.world.limits import physical_limit
+
+    rows = []
+    for name in worlds:
+        limit = physical_limit(load_world(name))
+        rows.append({"world": name, **limit.to_dict()})
+    if as_json:
+        typer.echo(json.dumps(rows, indent=1))
+        return
+    typer.echo(f"{'world':32s} {'floor path':>11s} {'ramp up+down':>13s} {'limit':>8s}")
+    for row in rows:
+        typer.echo(
+            f"{row['world']:32s} {row['floor_path_m']:9.2f} m {row['ramp_run_m']:11.2f} m "
+            f"{row['seconds']:6.1f} s"
+        )
 
 
 trace_app = typer.Typer(help="Recorded traces: check properties, summarise.", no_args_is_help=True)

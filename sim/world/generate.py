@@ -12,6 +12,8 @@ gives the same world.
 from __future__ import annotations
 
 import math
+import zlib
+from typing import Any
 
 import numpy as np
 import shapely
@@ -43,6 +45,7 @@ def generate_world(
     box_on_ramp: bool | None = None,
     slope_deg: tuple[float, float] = (9.0, 15.0),
     name: str | None = None,
+    family: str | None = None,
 ) -> World:
     """A random solvable world; the same arguments always give the same world.
 
@@ -50,8 +53,12 @@ def generate_world(
     :param n_blocks: number of blocks placed (fewer when the room is too crowded to fit them).
     :param box_on_ramp: put a 0.3 × 0.3 × 0.2 m box on the ramp (``None``: decided by the seed).
     :param slope_deg: range the ramp slope is drawn from.
+    :param family: a kind of :mod:`sim.world.family` (or ``mixed``): room, blocks, doorways and boxes on
+        the ramp come from its recipe, and ``room``/``n_blocks``/``box_on_ramp`` are ignored.
     :raises WorldError: the arguments are out of range, or no solvable layout was found.
     """
+    if family is not None:
+        return _family_world(seed, family, slope_deg, name)
     width, depth = (float(v) for v in room)
     if not (2.0 <= width <= 100.0 and 2.0 <= depth <= 100.0):
         raise WorldError(f"room must be 2…100 m on each side, got {width:g} × {depth:g}", field="room")
@@ -93,14 +100,18 @@ def reaches_ramp_foot(world: World, *, step: float = GRID_STEP) -> bool:
     return bool(labels[start] == labels[goal])
 
 
-def free_space(world: World, *, step: float = GRID_STEP) -> tuple[np.ndarray, tuple[float, float]]:
+def free_space(
+    world: World, *, step: float = GRID_STEP, extra: shapely.Geometry | None = None
+) -> tuple[np.ndarray, tuple[float, float]]:
     """Boolean grid (iy, ix) of robot-centre positions clear of every obstacle (solids, boxes, ramp
-    boards: the robot may only enter a ramp at its foot) and of the arena edge; and the grid origin."""
+    boards: the robot may only enter a ramp at its foot; ``extra``) and of the arena edge; and the grid
+    origin."""
     xmin, ymin, xmax, ymax = world.arena
     xs = np.arange(xmin + step / 2, xmax, step)
     ys = np.arange(ymin + step / 2, ymax, step)
     gx, gy = np.meshgrid(xs, ys)
-    blocked = obstacle_union(world).buffer(ROBOT_RADIUS)
+    obstacles = obstacle_union(world) if extra is None else unary_union([obstacle_union(world), extra])
+    blocked = obstacles.buffer(ROBOT_RADIUS)
     inside = box(xmin, ymin, xmax, ymax).buffer(-ROBOT_RADIUS)
     free = shapely.contains_xy(inside, gx, gy) & ~shapely.contains_xy(blocked, gx, gy)
     return free, (xmin, ymin)
@@ -273,3 +284,148 @@ def _start(
             heading = math.radians(round(float(rng.uniform(-180.0, 180.0)), 1))
             return StartPose(x=round(x, 4), y=round(y, 4), heading=heading)
     return None
+
+
+# --- the world family (sim.world.family) -----------------------------------------------------------------
+
+
+def _family_world(seed: int, family: str, slope_deg: tuple[float, float], name: str | None) -> World:
+    from sim.world.family import FAMILY_NAMES, kind_for
+
+    if family not in FAMILY_NAMES:
+        raise WorldError(f"unknown world family {family!r}; expected one of {', '.join(FAMILY_NAMES)}",
+                         field="family")
+    if not 1.0 <= slope_deg[0] <= slope_deg[1] <= 30.0:
+        raise WorldError(f"slope range must lie within 1…30°, got {slope_deg}", field="slope_deg")
+    kind = kind_for(seed, family)
+    for attempt in range(MAX_ATTEMPTS):
+        # the kind's name in the seed: kinds built from the same seed are independent worlds
+        rng = np.random.default_rng(
+            np.random.SeedSequence([seed & 0xFFFFFFFFFFFFFFFF, attempt, zlib.crc32(kind.name.encode())])
+        )
+        source = f"generate_world(seed={seed}, family={family!r}): kind {kind.name}; attempt {attempt}"
+        world = _family_attempt(rng, kind, slope_deg, name or f"{kind.name}-{seed}", source)
+        if world is not None and reaches_ramp_foot(world) and ramp_top_reachable(world):
+            return world
+    raise WorldError(f"no solvable {kind.name} world found in {MAX_ATTEMPTS} attempts", field="seed")
+
+
+def _family_attempt(
+    rng: np.random.Generator, kind: Any, slope_deg: tuple[float, float], name: str, source: str
+) -> World | None:
+    width = round(float(rng.uniform(*kind.room)), 2)
+    depth = round(float(rng.uniform(*kind.room)), 2)
+    solids = _walls(width, depth)
+    interior = box(WALL_THICKNESS, WALL_THICKNESS, width - WALL_THICKNESS, depth - WALL_THICKNESS)
+    placed = _ramp(rng, interior.buffer(-0.05), width, depth, slope_deg)
+    if placed is None:
+        return None
+    board, keep_clear = placed
+    ramp = Box("ramp-1", board.position, board.axis, board.angle, board.size, "ramp")
+    boxes = [ramp]
+    n_boxes = int(rng.integers(kind.boxes_on_ramp[0], kind.boxes_on_ramp[1] + 1))
+    on_ramp: list[Polygon] = []
+    for k in range(n_boxes):
+        for _ in range(30):
+            candidate = _box_on(ramp, rng)
+            hull = shapely.convex_hull(shapely.MultiPoint(candidate.corners()[:, :2]))
+            if not any(hull.buffer(0.1).intersects(h) for h in on_ramp):
+                boxes.append(Box(f"box-on-ramp-{k + 1}", candidate.position, candidate.axis,
+                                 candidate.angle, candidate.size, "block"))
+                on_ramp.append(hull)
+                break
+    taken: list[Polygon] = [keep_clear]
+    n_partitions = int(rng.integers(kind.partitions[0], kind.partitions[1] + 1))
+    for k in range(n_partitions):
+        for _ in range(60):
+            walls = _partition(rng, interior, kind.doorway, f"partition-{k + 1}")
+            clash = any(Polygon(w.footprint).buffer(0.05).intersects(t) for w in walls for t in taken)
+            if walls and not clash:
+                solids.extend(walls)
+                taken.extend(Polygon(w.footprint) for w in walls)
+                break
+    n_blocks = int(rng.integers(kind.blocks[0], kind.blocks[1] + 1))
+    for k in range(n_blocks):
+        for _ in range(60):
+            long_side = float(rng.uniform(*kind.block_size))
+            short_side = long_side * float(rng.uniform(0.2, 0.7))
+            cx, cy = float(rng.uniform(0, width)), float(rng.uniform(0, depth))
+            rect = shapely.affinity.rotate(
+                box(cx - long_side / 2, cy - short_side / 2, cx + long_side / 2, cy + short_side / 2),
+                float(rng.uniform(0, 180)),
+                origin=(cx, cy),
+            )
+            # 0.45 m between blocks: a block never closes a doorway or a corridor on its own
+            if interior.contains(rect) and not any(rect.buffer(0.45).intersects(t) for t in taken):
+                height = round(float(rng.uniform(*kind.block_height)), 3)
+                solids.append(Solid(f"block-{k + 1}", footprint_tuple(rect), height))
+                taken.append(rect)
+                break
+    start = _start(rng, interior, solids, boxes)
+    if start is None:
+        return None
+    face = ramp.top_face()
+    notes = (
+        f"kind {kind.name}: {kind.description}",
+        f"ramp ramp-1: slope {math.degrees(face.tilt):.2f}°, length {face.length:.2f} m, width "
+        f"{face.width:.2f} m, top edge {face.top_height:.3f} m high, {len(boxes) - 1} box(es) on it",
+    )
+    return World(
+        name=name,
+        arena=(0.0, 0.0, width, depth),
+        start=start,
+        solids=tuple(solids),
+        boxes=tuple(boxes),
+        source=source,
+        notes=notes,
+    )
+
+
+def _partition(
+    rng: np.random.Generator, interior: Polygon, doorway: tuple[float, float], name: str
+) -> list[Solid]:
+    """An interior wall across the room (parallel to x or y) with one doorway: two wall solids."""
+    x0, y0, x1, y1 = interior.bounds
+    t = WALL_THICKNESS
+    gap = float(rng.uniform(*doorway))
+    along_x = bool(rng.random() < 0.5)
+    lo, hi = (x0, x1) if along_x else (y0, y1)
+    across_lo, across_hi = (y0, y1) if along_x else (x0, x1)
+    at = float(rng.uniform(across_lo + 1.2, across_hi - 1.2)) if across_hi - across_lo > 2.4 else None
+    if at is None or hi - lo < gap + 1.0:
+        return []
+    door = float(rng.uniform(lo + 0.3, hi - 0.3 - gap))
+    pieces = [(lo, door), (door + gap, hi)]
+    walls = []
+    for i, (a, b) in enumerate(pieces):
+        if b - a < 0.05:
+            continue
+        rect = box(a, at - t / 2, b, at + t / 2) if along_x else box(at - t / 2, a, at + t / 2, b)
+        walls.append(Solid(f"{name}{'ab'[i]}", footprint_tuple(rect), WALL_HEIGHT))
+    return walls
+
+
+def ramp_top_reachable(world: World, *, step: float = GRID_STEP) -> bool:
+    """Whether the robot disc can drive up the first ramp from its foot to its top edge between the boxes
+    lying on it (in the ramp's own face coordinates; the disc must stay on the board)."""
+    face = world.ramps()[0]
+    u0 = face.floor_u()
+    us = np.arange(u0 + step / 2, face.length, step)
+    vs = np.arange(step / 2, face.width, step)
+    if len(vs) == 0 or len(us) == 0:
+        return False
+    gu, gv = np.meshgrid(us, vs, indexing="ij")
+    board = box(u0, 0.0, face.length, face.width).buffer(-ROBOT_RADIUS)
+    origin = np.asarray(face.origin)
+    e_u, e_v = np.asarray(face.e_u), np.asarray(face.e_v)
+    hulls = []
+    for b in world.blocks():
+        rel = b.corners() - origin
+        pts = np.column_stack([rel @ e_u, rel @ e_v])
+        hulls.append(shapely.convex_hull(shapely.MultiPoint(pts)))
+    blocked = unary_union(hulls).buffer(ROBOT_RADIUS) if hulls else Polygon()
+    free = shapely.contains_xy(board, gu, gv) & ~shapely.contains_xy(blocked, gu, gv)
+    labels, _ = ndimage.label(free)
+    low = set(labels[: max(1, int(0.4 / step)), :].ravel()) - {0}
+    top = set(labels[-max(1, int(0.4 / step)):, :].ravel()) - {0}
+    return bool(low & top)
