@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "statecharts.cli",
     "generator.cli",
     "hillclimb.experiments.cli",
+    "hillclimb.replay.cli",
 )
 
 
