@@ -143,6 +143,8 @@ class CController:
         if n < 1:
             raise SimulationError(f"need at least one robot, got n={n}", field="n")
         self.n = n
+        #: the ``--param`` overrides the core was generated with (recorded in traces, as sismic's)
+        self.params: dict[str, str] = {}
         self.via_stream = (n == 1) if via_stream is None else via_stream
         self.library = load_library(Path(library).resolve())
         size, align = self.library.hc_controller_size(), self.library.hc_controller_alignment()
@@ -291,4 +293,6 @@ def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, cont
     with tempfile.TemporaryDirectory(prefix="hillclimb-c-") as tmp:
         generate(chart, Path(tmp), params={k: str(v) for k, v in (params or {}).items()})
         library = build(Path(tmp))
-    return CController(n, library=library, via_stream=via_stream)
+    controller = CController(n, library=library, via_stream=via_stream)
+    controller.params = {k: str(v) for k, v in (params or {}).items()}
+    return controller

@@ -80,6 +80,10 @@ def run(
     plot: Annotated[
         Path | None, typer.Option("--plot", help="Draw the trajectory over the world (.png/.svg).")
     ] = None,
+    replay: Annotated[
+        Path | None,
+        typer.Option("--replay", help="Write the mission replay page (.html; see `hillclimb replay`)."),
+    ] = None,
     jitter: Annotated[
         bool,
         typer.Option(
@@ -101,6 +105,8 @@ def run(
         _check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
     if trace is not None:
         _check_output_suffix(trace, (".npz",), "--trace")
+    if replay is not None:
+        _check_output_suffix(replay, (".html", ".htm"), "--replay")
     the_world = load_world(world)
     ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
     config = SimConfig(odometry=odometry.value)
@@ -111,7 +117,7 @@ def run(
         start_poses = [
             start_jitter(the_world, seed=seed, position_sd=0.02, heading_sd=math.radians(2.0), config=config)
         ]
-    record = trace is not None or plot is not None
+    record = trace is not None or plot is not None or replay is not None
     results = _run_with_progress(
         run_missions,
         the_world,
@@ -137,6 +143,10 @@ def run(
             f" after {result.mission_time:.0f} s"
         )
         save_world_picture(the_world, plot, trajectory=result.trace.xy(), title=title)
+    if replay is not None and result.trace is not None:
+        from hillclimb.replay import write_trace_replay
+
+        write_trace_replay(result.trace, replay, world=the_world, chart=chart, params=params)
     summary = {
         "world": the_world.name,
         "controller": controller.value,
@@ -159,6 +169,8 @@ def run(
         typer.echo(f"trace: {trace}")
     if plot is not None:
         typer.echo(f"picture: {plot}")
+    if replay is not None:
+        typer.echo(f"replay: {replay}")
 
 
 def _run_with_progress(

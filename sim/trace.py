@@ -77,6 +77,13 @@ class Trace:
         """The fired transitions of every tick (``""`` when none)."""
         return [self.fired_labels[k] for k in self.fired]
 
+    def _repr_html_(self) -> str:
+        """Jupyter: the mission replay page (issue 13). Built by :mod:`hillclimb.replay`, imported
+        only here and only when a notebook asks, so the simulator keeps knowing nothing of charts."""
+        from hillclimb.replay.notebook import trace_frame
+
+        return trace_frame(self)
+
     def save(self, path: str | Path) -> Path:
         """Write the trace as a compressed ``.npz`` (the suffix is added if missing)."""
         path = Path(path)

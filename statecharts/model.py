@@ -245,6 +245,15 @@ class ChartModel:
             by_source.setdefault(t.source, []).append(t)
         object.__setattr__(self, "_by_source", _frozen({k: tuple(v) for k, v in by_source.items()}))
 
+    def _repr_svg_(self) -> str:
+        """Jupyter: the chart's diagram, the Graphviz SVG of ``hillclimb render`` (issue 13).
+
+        :raises RenderError: Graphviz is missing or fails.
+        """
+        from statecharts.render import svg_text
+
+        return svg_text(self)
+
     # -- navigation ------------------------------------------------------------------------------
     def state(self, name: str) -> StateModel:
         """The state called ``name``; :class:`ChartError` listing the states if there is none."""

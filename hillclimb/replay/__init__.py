@@ -9,6 +9,7 @@ it lives outside both. :func:`replay_html` builds the page, :func:`write_replay`
 from __future__ import annotations
 
 from hillclimb.replay.page import chart_matches, replay_html, write_replay
-from hillclimb.replay.sources import chart_for_trace, world_for_trace
+from hillclimb.replay.sources import chart_for_trace, world_for_trace, write_trace_replay
 
-__all__ = ["chart_for_trace", "chart_matches", "replay_html", "world_for_trace", "write_replay"]
+__all__ = ["chart_for_trace", "chart_matches", "replay_html", "world_for_trace", "write_replay",
+           "write_trace_replay"]

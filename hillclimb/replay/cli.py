@@ -30,21 +30,14 @@ def replay(
 ) -> None:
     """Write a replay page: world, trajectory by phase, robot, statechart with the active state, signals
     and a timeline (play/pause, speed, scrubbing). One HTML file, no network needed."""
-    from hillclimb.replay import chart_for_trace, world_for_trace, write_replay
+    from hillclimb.replay import write_trace_replay
     from sim.trace import Trace
     from statecharts.declarations import parse_param_assignments
 
     if output.suffix.lower() not in (".html", ".htm"):
         raise TraceError(f"cannot write {output.name}: expected an .html file", field="--output")
     params = parse_param_assignments(param or [])
-    tr = Trace.load(trace)
-    the_world = world_for_trace(tr, world, source=str(trace))
-    model = chart_for_trace(tr, chart, params=params)
-    from hillclimb.replay import chart_matches
-
-    if model is not None:
-        chart_matches(model, tr, source=str(trace))
-    write_replay(tr, output, world=the_world, model=model)
+    write_trace_replay(Trace.load(trace), output, world=world, chart=chart, params=params, source=str(trace))
     typer.echo(f"wrote {output} ({output.stat().st_size / 1e6:.1f} MB)")
 
 

@@ -74,6 +74,11 @@ def replay_html(trace: Trace, *, world: World | None = None, model: ChartModel |
     layers, tops = world_layers(world)
     bounds = world_bounds(world, trace.xy())
     picture = chart_picture(model) if model is not None else None
+    hill, wall = HILL_THRESHOLD, WALL_THRESHOLD
+    if model is not None:  # the thresholds in force for this run's chart (--param)
+        decl = model.declarations
+        hill = float(decl["HILL_THRESHOLD"].value) if "HILL_THRESHOLD" in decl else hill
+        wall = int(decl["WALL_THRESHOLD"].value) if "WALL_THRESHOLD" in decl else wall
     payload: dict[str, Any] = {
         "title": title or _title(trace),
         "n": len(trace),
@@ -89,8 +94,8 @@ def replay_html(trace: Trace, *, world: World | None = None, model: ChartModel |
         "paths": trajectory_paths(trace, phases),
         "chart": None if picture is None else {
             "states": picture.states, "transitions": picture.transitions, "parents": picture.parents},
-        "hill": HILL_THRESHOLD,
-        "wallThreshold": WALL_THRESHOLD,
+        "hill": hill,
+        "wallThreshold": wall,
         "metadata": trace.metadata,
     }
     env = jinja2.Environment(autoescape=jinja2.select_autoescape(default=True),

@@ -6,6 +6,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from hillclimb.errors import WorldError
+from hillclimb.replay.page import chart_matches, write_replay
 from sim.trace import Trace
 from sim.world.model import World
 from statecharts.model import ChartModel
@@ -49,3 +50,20 @@ def chart_for_trace(trace: Trace, chart: str | Path | None = None, *,
     else:
         path = Path(named) if isinstance(named, str) and named else DEFAULT_CHART
     return load_chart(path, params=merged, lenient=True)
+
+
+def write_trace_replay(trace: Trace, path: str | Path, *, world: World | str | Path | None = None,
+                       chart: str | Path | None = None, params: Mapping[str, str] | None = None,
+                       source: str | None = None) -> Path:
+    """Write the replay page of ``trace``: the world and chart it names (or the ones given), with
+    the trace's parameters (``params`` override them).
+
+    :param source: the trace file, for error messages.
+    :raises WorldError: the trace's world is not built in and no ``world`` was given.
+    :raises TraceError: the trace's states or transitions are not in the chart.
+    """
+    the_world = world if isinstance(world, World) else world_for_trace(trace, world, source=source)
+    model = chart_for_trace(trace, chart, params=params)
+    if model is not None:
+        chart_matches(model, trace, source=source)
+    return write_replay(trace, path, world=the_world, model=model)

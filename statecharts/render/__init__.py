@@ -14,7 +14,20 @@ from statecharts.render.dot import FORMATS, RenderError, write_dot
 from statecharts.render.graph import build_graph
 from statecharts.render.plantuml import to_plantuml
 
-__all__ = ["RenderError", "render_chart"]
+__all__ = ["RenderError", "render_chart", "svg_text"]
+
+
+def svg_text(model: ChartModel, *, rankdir: str = "TB") -> str:
+    """The Graphviz SVG of ``model`` as text (what ``render -o chart.svg`` writes).
+
+    :raises RenderError: Graphviz missing or failing.
+    """
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "chart.svg"
+        write_dot(build_graph(model), path, rankdir=rankdir)
+        return path.read_text(encoding="utf-8")
 
 
 def render_chart(
