@@ -107,8 +107,9 @@ def replay(mission: MissionResult | Trace, path: str | Path, *, world: World | s
     given)."""
     from hillclimb.errors import TraceError
     from hillclimb.replay import write_trace_replay
+    from sim.trace import Trace
 
-    trace = getattr(mission, "trace", mission)
+    trace = mission if isinstance(mission, Trace) else mission.trace
     if trace is None:
         raise TraceError("the mission was run without record=True, so it has no trace to replay")
     return write_trace_replay(trace, path, world=world, chart=chart)
