@@ -18,8 +18,10 @@ if ! "$PYTHON" -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else 1)
 fi
 
 # Debian packages: graphviz (diagrams), clang (second compiler, libFuzzer), mingw-w64 (Windows DLL),
-# binutils for the DLL export check, libclang-rt for sanitizers.
-DEB_PACKAGES=(graphviz clang libclang-rt-dev gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 make)
+# binutils for the DLL export check, libclang-rt for sanitizers, chromium + its driver for the replay
+# page's browser test.
+DEB_PACKAGES=(graphviz clang libclang-rt-dev gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 make chromium
+              chromium-driver)
 missing_tools() {
     local out=()
     command -v dot >/dev/null 2>&1 || out+=(graphviz)
@@ -31,6 +33,8 @@ missing_tools() {
     fi
     command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || out+=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64)
     command -v make >/dev/null 2>&1 || out+=(make)
+    command -v chromium >/dev/null 2>&1 || out+=(chromium)
+    command -v chromedriver >/dev/null 2>&1 || out+=(chromium-driver)
     printf '%s\n' "${out[@]:-}"
 }
 need="$(missing_tools | xargs)"

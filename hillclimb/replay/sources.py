@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
+import statecharts
 from hillclimb.errors import WorldError
 from hillclimb.replay.page import chart_matches, write_replay
 from sim.trace import Trace
@@ -12,7 +13,7 @@ from sim.world.model import World
 from statecharts.model import ChartModel
 
 #: the chart of the sismic and C controllers when a run does not name one (``run --chart``).
-DEFAULT_CHART = Path(__file__).resolve().parent.parent.parent / "statecharts" / "charts" / "controller.yaml"
+DEFAULT_CHART = Path(statecharts.__file__).resolve().parent / "charts" / "controller.yaml"
 #: controllers that run no statechart.
 CHARTLESS = frozenset({"BounceController"})
 
