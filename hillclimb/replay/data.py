@@ -148,11 +148,18 @@ def trajectory_paths(trace: Trace, phases: np.ndarray) -> list[dict[str, Any]]:
     return out
 
 
-def events(trace: Trace) -> list[dict[str, Any]]:
+def events(trace: Trace, phases: np.ndarray | None = None) -> list[dict[str, Any]]:
     """Rising edges of the bumpers, cliff sensors and wheel drops (what the controller felt: a
-    fault profile's spurious bump is indistinguishable here from a real one), and pause/resume."""
+    fault profile's spurious bump is indistinguishable here from a real one), and the start of every
+    pause after the first (the lab template starts paused)."""
     out: list[dict[str, Any]] = []
     xy = trace.xy()
+    if phases is not None:
+        starts, values = _runs(phases)
+        for k, value in zip(starts, values, strict=True):
+            if k > 0 and PHASES[value] == "paused":
+                out.append({"kind": "pause", "tick": int(k), "x": round(float(xy[k, 0]), 4),
+                            "y": round(float(xy[k, 1]), 4), "what": "play pressed"})
     for kind, names in EVENTS:
         on = np.zeros(len(trace), dtype=bool)
         for name in names:

@@ -90,7 +90,7 @@ def replay_html(trace: Trace, *, world: World | None = None, model: ChartModel |
         "stateLabels": trace.state_labels,
         "firedLabels": trace.fired_labels,
         "timeline": line.__dict__,
-        "events": events(trace),
+        "events": events(trace, phases),
         "paths": trajectory_paths(trace, phases),
         "chart": None if picture is None else {
             "states": picture.states, "transitions": picture.transitions, "parents": picture.parents},

@@ -69,9 +69,9 @@
     const evs = $("hc-events");
     for (const e of D.events) {
       let el;
-      if (e.kind === "bump") {
+      if (e.kind === "bump" || e.kind === "pause") {
         el = document.createElementNS(SVGNS, "circle");
-        el.setAttribute("cx", e.x); el.setAttribute("cy", e.y); el.setAttribute("r", "0.045");
+        el.setAttribute("cx", e.x); el.setAttribute("cy", e.y); el.setAttribute("r", e.kind === "pause" ? "0.09" : "0.045");
       } else {
         const r = 0.045, pts = e.kind === "cliff"
           ? [[e.x, e.y + r], [e.x + r, e.y], [e.x, e.y - r], [e.x - r, e.y]]
@@ -217,7 +217,7 @@
         envelope(ctx, A.left, W, y, "rgba(30,136,229,0.8)");
         envelope(ctx, A.right, W, y, "rgba(229,57,53,0.6)");
       } },
-      { name: "phase and transitions (every transition is a tick)", h: 40, draw(ctx, W, H) {
+      { name: "phase and transitions (every transition is a tick)", h: 48, draw(ctx, W, H) {
         const tl = D.timeline, px = (k) => k * W / N;
         for (let i = 0; i < tl.phase_start.length; i++) {
           const a = px(tl.phase_start[i]), b = i + 1 < tl.phase_start.length ? px(tl.phase_start[i + 1]) : W;
@@ -230,8 +230,8 @@
         const total = N * dt, step = niceStep(total / 8);
         for (let t = 0; t <= total; t += step) {
           const x = Math.floor(t / dt * W / N);
-          ctx.fillRect(x, 31, 1, 3);
-          ctx.fillText(t.toFixed(0) + " s", Math.min(x + 2, W - 30), H - 1);
+          ctx.fillRect(x, 32, 1, 4);
+          ctx.fillText(t.toFixed(0) + " s", Math.max(0, Math.min(x - 8, W - 34)), H - 2);
         }
       } },
     ];
