@@ -35,7 +35,8 @@ def main() -> None:
     options.add_argument("--window-size=" + args.size.replace("x", ","))
     with tempfile.TemporaryDirectory() as profile:
         options.add_argument("--user-data-dir=" + profile)
-        driver = webdriver.Chrome(options=options, service=Service(shutil.which("chromedriver") or "chromedriver"))
+        service = Service(shutil.which("chromedriver") or "chromedriver")
+        driver = webdriver.Chrome(options=options, service=service)
         try:
             driver.get(args.page.resolve().as_uri())
             end = time.monotonic() + 30

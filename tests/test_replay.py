@@ -164,3 +164,12 @@ def test_jupyter_reprs(short_trace: tuple[Trace, Path]) -> None:
     assert "<svg" in svg and "Test for Hill" in svg
     frame = trace._repr_html_()
     assert frame.startswith("<iframe srcdoc=") and "&lt;!DOCTYPE html&gt;" in frame
+
+
+def test_an_empty_trace_is_refused(short_trace: tuple[Trace, Path]) -> None:
+    from hillclimb.errors import TraceError
+
+    trace, _ = short_trace
+    empty = Trace(**{k: (v[:0] if isinstance(v, np.ndarray) else v) for k, v in trace.__dict__.items()})
+    with pytest.raises(TraceError, match="no ticks"):
+        replay_html(empty)

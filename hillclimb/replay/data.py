@@ -156,10 +156,10 @@ def events(trace: Trace, phases: np.ndarray | None = None) -> list[dict[str, Any
     xy = trace.xy()
     if phases is not None:
         starts, values = _runs(phases)
-        for k, value in zip(starts, values, strict=True):
-            if k > 0 and PHASES[value] == "paused":
-                out.append({"kind": "pause", "tick": int(k), "x": round(float(xy[k, 0]), 4),
-                            "y": round(float(xy[k, 1]), 4), "what": "play pressed"})
+        for start, value in zip(starts, values, strict=True):
+            if start > 0 and PHASES[value] == "paused":
+                out.append({"kind": "pause", "tick": start, "x": round(float(xy[start, 0]), 4),
+                            "y": round(float(xy[start, 1]), 4), "what": "play pressed"})
     for kind, names in EVENTS:
         on = np.zeros(len(trace), dtype=bool)
         for name in names:

@@ -67,6 +67,8 @@ def replay_html(trace: Trace, *, world: World | None = None, model: ChartModel |
     :param model: the chart the controller ran (``None``: no diagram, e.g. the bounce controller);
         checked with :func:`chart_matches`.
     """
+    if not len(trace):
+        raise TraceError("the trace has no ticks: nothing to replay", field="time")
     if model is not None:
         chart_matches(model, trace)
     phases = tick_phases(trace)
