@@ -79,6 +79,9 @@ def test_phases_mark_the_pause(short_trace: tuple[Trace, Path]) -> None:
     assert paused == [s in ("Paused Held", "Paused Ready", "Resuming") for s in states]
     times = trace.time[np.array(paused)]
     assert times.min() < 0.2 and any(19.9 < t < 20.2 for t in times) and times.max() < 26.5
+    # the pause at 20 s is marked where it began (the one the template starts in is not)
+    marks = [e for e in events(trace, phases) if e["kind"] == "pause"]
+    assert [round(float(trace.time[e["tick"]])) for e in marks] == [20]
 
 
 def test_bumps_are_events_at_their_rising_edge(short_trace: tuple[Trace, Path]) -> None:
@@ -147,12 +150,16 @@ def test_generated_world_needs_its_file(tmp_path: Path, capsys: pytest.CaptureFi
 
 
 def test_run_writes_the_replay_of_a_c_mission(tmp_path: Path) -> None:
-    out = tmp_path / "c.html"
+    out, trace = tmp_path / "c.html", tmp_path / "c.npz"
     assert main(["run", "--controller", "c", "--world", "nhc3", "--max-time", "10", "--replay", str(out),
-                 "--param", "HILL_THRESHOLD=0.03", "--json"]) == 0
+                 "--trace", str(trace), "--param", "HILL_THRESHOLD=0.03", "--json"]) == 0
     page = out.read_text(encoding="utf-8")
     assert "nhc3 · CController · seed 1" in page
     assert '"hill":0.03' in page  # the tilt plot's threshold is the run's parameter
+    # the C trace records its parameters, so a later replay composes the chart with them
+    assert Trace.load(trace).metadata["params"] == {"HILL_THRESHOLD": "0.03"}
+    assert main(["replay", str(trace), "-o", str(tmp_path / "again.html")]) == 0
+    assert '"hill":0.03' in (tmp_path / "again.html").read_text(encoding="utf-8")
     assert main(["run", "--max-time", "1", "--replay", str(tmp_path / "c.txt")]) == 2
 
 
