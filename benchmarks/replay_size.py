@@ -6,7 +6,7 @@ A 7 200 s mission (480 000 ticks) of the generated C controller in ``nhc1`` that
 tick (decimate drawing, not data), so its size is the figure to watch.
 
 Run: ``.venv/bin/python benchmarks/replay_size.py [--max-time S] [--controller c|sismic]
-[--keep DIR]``. Figures are printed, never asserted.
+[--faults clean|thesis] [--keep DIR]``. Figures are printed, never asserted.
 """
 
 from __future__ import annotations
@@ -26,6 +26,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-time", type=float, default=7200.0)
     parser.add_argument("--controller", choices=("c", "sismic"), default="c")
+    parser.add_argument("--faults", choices=("clean", "thesis"), default="clean",
+                        help="thesis: noisy accelerometer and wall sensor (the least compressible trace)")
     parser.add_argument("--keep", type=Path, help="write the trace and the page into this folder")
     args = parser.parse_args()
     world = load_world("nhc1")
@@ -33,7 +35,8 @@ def main() -> None:
     ctl = create_controller(args.controller, n=1, params=params, seed=1)
     config = SimConfig(stuck_time=1e9, play_presses=(0.0, 1000.0, 1060.0))
     t0 = time.perf_counter()
-    result = run_missions(world, ctl, seeds=[1], config=config, max_time=args.max_time, record=True)[0]
+    result = run_missions(world, ctl, seeds=[1], config=config, faults=args.faults, max_time=args.max_time,
+                          record=True)[0]
     t_run = time.perf_counter() - t0
     trace = result.trace
     assert trace is not None

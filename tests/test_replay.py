@@ -56,7 +56,7 @@ def test_every_tick_is_in_the_page_data(short_trace: tuple[Trace, Path]) -> None
     assert np.array_equal(bits & 1, trace.inputs["bumpLeft"])
     assert np.array_equal((bits >> 1) & 1, trace.inputs["bumpRight"])
     tilt = trace.inputs["accelX"] ** 2 + trace.inputs["accelY"] ** 2
-    assert np.allclose(_unpack(arrays["tilt"]), tilt, rtol=1e-6, atol=1e-9)
+    assert np.max(np.abs(_unpack(arrays["tilt"]) - tilt)) <= 0.5e-7 + 1e-12
 
 
 def test_timeline_keeps_every_state_change_and_transition(short_trace: tuple[Trace, Path]) -> None:

@@ -2,8 +2,8 @@
 
 "Decimate drawing, not data" (issue 13): every tick of the trace goes into the page, so the robot,
 the readouts and the highlighted state are exact at any time, also for a 7 200 s mission (480 000
-ticks). The arrays are quantised where the trace itself is (pose to 0.1 mm / 0.1 mrad, wheel speeds
-and sensor values are integers already), delta-coded and zlib-compressed; the browser inflates them
+ticks). The arrays are quantised (pose to 0.1 mm / 0.1 mrad, tilt to 1e-7 g²; wheel speeds and
+sensor values are integers already), delta-coded and zlib-compressed; the browser inflates them
 with its built-in ``DecompressionStream`` (no library, works from ``file://``). Only the *drawing* is
 decimated: the trajectory is simplified per phase run (``shapely``), the time plots are drawn as
 min/max envelopes per pixel column in the page.
@@ -123,8 +123,10 @@ def tick_arrays(trace: Trace) -> dict[str, dict[str, str]]:
         "y": _delta(trace.pose[:, 1], 1e4),
         "heading": _delta(heading, 1e4),
         "z": _delta(trace.pose[:, 2], 1e4),
-        "tilt": _packed(tilt.astype(np.float32)),
-        "wallSignal": _packed(inputs["wallSignal"].astype(np.uint16)),
+        # 1e-7 g², five orders below the threshold: a noisy accelerometer (fault profile "thesis")
+        # delta-codes to about half the bytes of float32
+        "tilt": _delta(tilt, 1e7),
+        "wallSignal": _delta(inputs["wallSignal"], 1.0),
         "left": _packed(trace.left.astype(np.int16)),
         "right": _packed(trace.right.astype(np.int16)),
         "bits": _packed(bits),
