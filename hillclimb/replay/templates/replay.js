@@ -91,8 +91,32 @@
   // ---- chart highlighting -----------------------------------------------------------------------
   function chartElement(id) { return id ? document.getElementById(id) : null; }
 
+  // mouse wheel zooms the chart about the pointer, dragging pans, a double click shows it whole
+  function chartNavigation() {
+    const svg = document.querySelector("#hc-chart-wrap svg");
+    if (!svg) return;
+    const box = () => svg.getAttribute("viewBox").split(/[\s,]+/).map(Number);
+    const toChart = (ev) => new DOMPoint(ev.clientX, ev.clientY).matrixTransform(svg.getScreenCTM().inverse());
+    svg.addEventListener("wheel", (ev) => {
+      ev.preventDefault();
+      const [x, y, w, h] = box(), p = toChart(ev), f = ev.deltaY > 0 ? 1.15 : 1 / 1.15;
+      svg.setAttribute("viewBox", [p.x - (p.x - x) * f, p.y - (p.y - y) * f, w * f, h * f].join(" "));
+    }, { passive: false });
+    let drag = null;
+    svg.addEventListener("mousedown", (ev) => { drag = toChart(ev); ev.preventDefault(); });
+    window.addEventListener("mouseup", () => { drag = null; });
+    svg.addEventListener("mousemove", (ev) => {
+      if (!drag) return;
+      const [x, y, w, h] = box(), p = toChart(ev);
+      svg.setAttribute("viewBox", [x - (p.x - drag.x), y - (p.y - drag.y), w, h].join(" "));
+    });
+    svg.addEventListener("dblclick", () => { if (fullViewBox) svg.setAttribute("viewBox", fullViewBox); });
+  }
+
   function initChart() {
     if (!D.chart) return;
+    fullViewBox = document.querySelector("#hc-chart-wrap svg").getAttribute("viewBox");
+    chartNavigation();
     for (const [name, id] of Object.entries(D.chart.states)) {
       const el = chartElement(id);
       if (el) el.setAttribute("data-state", name);
@@ -105,7 +129,6 @@
   function zoomChart(label) {
     const svg = document.querySelector("#hc-chart-wrap svg"), box = $("hc-zoom");
     if (!svg) return;
-    if (fullViewBox === null) fullViewBox = svg.getAttribute("viewBox");
     const leaf = label.split("+").filter(Boolean)[0];
     const el = box && box.checked && leaf ? chartElement((D.chart.parents[leaf] || [])[0]) : null;
     if (el === zoomedTo) return;
