@@ -147,6 +147,9 @@ def test_generated_world_needs_its_file(tmp_path: Path, capsys: pytest.CaptureFi
     assert "not built in; pass its file with --world" in err and err.count("\n") == 1
     assert main(["replay", str(trace), "-o", str(out), "--world", str(world)]) == 0
     assert out.read_text(encoding="utf-8").count('class="ramp"') == 12  # one ramp, drawn in strips
+    # in a notebook the world is optional: the trajectory is drawn on a blank floor
+    frame = Trace.load(trace)._repr_html_()
+    assert "class=&quot;hc-chart&quot;" in frame and "class=&quot;ramp&quot;" not in frame
 
 
 def test_run_writes_the_replay_of_a_c_mission(tmp_path: Path) -> None:
