@@ -129,6 +129,9 @@ def test_replay_command(short_trace: tuple[Trace, Path], tmp_path: Path,
     assert "nhc1 · SismicController · seed 1" in page and 'class="hc-chart"' in page
     assert main(["replay", str(path), "-o", str(tmp_path / "x.png")]) == 2
     assert "expected an .html file" in capsys.readouterr().err
+    (tmp_path / "a-file").write_text("")
+    assert main(["replay", str(path), "-o", str(tmp_path / "a-file" / "x.html")]) == 2
+    assert "cannot write the replay page" in capsys.readouterr().err
     search = Path("statecharts/charts/search.yaml").resolve()
     assert main(["replay", str(path), "-o", str(out), "--chart", str(search)]) == 2
     err = capsys.readouterr().err

@@ -121,8 +121,15 @@ def replay_html(trace: Trace, *, world: World | None = None, model: ChartModel |
 
 
 def write_replay(trace: Trace, path: str | Path, **kwargs: Any) -> Path:
-    """Write :func:`replay_html` to ``path`` (parent folders created)."""
+    """Write :func:`replay_html` to ``path`` (parent folders created).
+
+    :raises TraceError: the page cannot be written there.
+    """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(replay_html(trace, **kwargs), encoding="utf-8")
+    page = replay_html(trace, **kwargs)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(page, encoding="utf-8")
+    except OSError as exc:
+        raise TraceError(f"cannot write the replay page: {exc.strerror or exc}", file=path) from None
     return path
