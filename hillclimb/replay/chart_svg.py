@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import re
 import shutil
+from collections import deque
 from dataclasses import dataclass, field
 
 import pydot
 
 from statecharts.model import ChartModel
 from statecharts.render.dot import RenderError, to_dot
-from statecharts.render.graph import Cluster, build_graph
+from statecharts.render.graph import Cluster, Edge, build_graph
 
 
 @dataclass
@@ -75,7 +76,16 @@ def chart_picture(model: ChartModel, *, rankdir: str = "TB") -> ChartPicture:
                 node.set("id", ident)
                 picture.states[element[name]] = ident
     by_index = {t.index: t for t in model.transitions}
-    for k, (edge, pedge) in enumerate(zip(graph.edges, dot.get_edges(), strict=True)):
+    # pair drawn edges with the graph's by their end points, in order (parallel edges keep their
+    # order), so anything else the renderer draws (e.g. a legend) cannot shift the mapping
+    pending: dict[tuple[str, str], deque[Edge]] = {}
+    for edge in graph.edges:
+        pending.setdefault((edge.source, edge.target), deque()).append(edge)
+    for k, pedge in enumerate(dot.get_edges()):
+        queue = pending.get((_unquote(str(pedge.get_source())), _unquote(str(pedge.get_destination()))))
+        if not queue:
+            continue
+        edge = queue.popleft()
         ident = f"hc_edge_{k}"
         pedge.set("id", ident)
         if edge.index in by_index:
