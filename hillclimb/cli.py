@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib
 import sys
+from typing import Any
 
 import typer
 
@@ -59,11 +60,31 @@ def build_app() -> typer.Typer:
     return app
 
 
+def _plain_flags(command: Any) -> None:
+    """Give every on/off flag (``--json``, ``--contracts/--no-contracts``, ``--help``) an empty metavar,
+    in ``command`` and all its subcommands: typer's rich help otherwise shows ``<bool>`` beside flags
+    that take no value (issue 13)."""
+    ctx = typer.Context(command, info_name=command.name, help_option_names=["-h", "--help"])
+    help_option = command.get_help_option(ctx)  # created once and cached by the command
+    for param in [*command.params, *([help_option] if help_option is not None else [])]:
+        if getattr(param, "is_flag", False):
+            param.metavar = ""
+    for sub in getattr(command, "commands", {}).values():
+        _plain_flags(sub)
+
+
+def build_command() -> Any:
+    """The click command behind ``hillclimb`` with its help conventions applied."""
+    command = typer.main.get_command(build_app())
+    _plain_flags(command)
+    return command
+
+
 def main(argv: list[str] | None = None) -> int:
-    app = build_app()
+    command = build_command()
     try:
         # without standalone mode click returns (not raises) the code of a `typer.Exit(n)`
-        code = app(args=argv, standalone_mode=False)
+        code = command.main(args=argv, prog_name="hillclimb", standalone_mode=False)
     except HillclimbError as exc:
         typer.echo(f"error: {exc.describe()}", err=True)
         return 2

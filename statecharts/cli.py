@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import sys
+from enum import StrEnum
 from pathlib import Path
 from typing import Annotated
 
@@ -21,27 +23,63 @@ def _params(items: list[str]) -> dict[str, str]:
     return parse_param_assignments(items)
 
 
+class DiagramFormat(StrEnum):
+    svg = "svg"
+    png = "png"
+    pdf = "pdf"
+    dot = "dot"
+    puml = "puml"
+
+
+class RankDir(StrEnum):
+    TB = "TB"
+    LR = "LR"
+    BT = "BT"
+    RL = "RL"
+
+
 def render(
     chart: Annotated[Path, typer.Argument(help="Statechart YAML (sismic format).")],
-    output: Annotated[Path, typer.Option("--output", "-o", help="Diagram: .svg, .png, .pdf, .dot or .puml.")],
+    output: Annotated[
+        Path,
+        typer.Option(
+            "--output", "-o", help="Diagram file: .svg, .png, .pdf, .dot or .puml; - writes to stdout."
+        ),
+    ],
+    fmt: Annotated[
+        DiagramFormat | None,
+        typer.Option("--format", "-f", help="svg, png, pdf, dot or puml (default: the suffix of --output)."),
+    ] = None,
     machine: Annotated[
         str | None, typer.Option("--machine", "-m", help="Draw only this compound state.")
     ] = None,
-    rankdir: Annotated[str, typer.Option("--rankdir", help="Graphviz layout direction: TB or LR.")] = "TB",
+    rankdir: Annotated[
+        RankDir, typer.Option("--rankdir", help="Graphviz layout direction: TB, LR, BT or RL.")
+    ] = RankDir.TB,
     param: Annotated[
         list[str] | None, typer.Option("--param", "-p", metavar="NAME=VALUE", help="Override a parameter.")
     ] = None,
 ) -> None:
-    """Draw a statechart (Graphviz through pydot, or PlantUML through sismic)."""
+    """Draw a statechart (Graphviz through pydot, or PlantUML through sismic); `-o -` prints it."""
     from statecharts.loader import load_chart
-    from statecharts.render import render_chart
+    from statecharts.render import chart_bytes, render_chart
 
-    if rankdir not in ("TB", "LR", "BT", "RL"):
-        raise ParameterError(f"--rankdir must be TB, LR, BT or RL, not {rankdir!r}", field="--rankdir")
+    to_stdout = str(output) == "-"
+    if to_stdout and fmt is None:
+        raise ParameterError("writing to stdout (-o -) needs --format svg|png|pdf|dot|puml", field="--format")
+    if fmt is not None and not to_stdout and output.suffix.lower() != "." + fmt.value:
+        raise ParameterError(
+            f"--format {fmt.value} does not match the file name {output.name!r}", field="--format"
+        )
     model = load_chart(chart, params=_params(param or []), lenient=True)
     if machine is not None:
         model = model.machine(machine)
-    render_chart(model, output, rankdir=rankdir)
+    if to_stdout:
+        assert fmt is not None
+        sys.stdout.buffer.write(chart_bytes(model, fmt.value, rankdir=rankdir.value))
+        sys.stdout.flush()
+        return
+    render_chart(model, output, rankdir=rankdir.value)
     typer.echo(f"wrote {output}")
 
 

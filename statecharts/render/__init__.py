@@ -10,11 +10,14 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from statecharts.model import ChartModel
-from statecharts.render.dot import FORMATS, RenderError, write_dot
+from statecharts.render.dot import FORMATS, RenderError, dot_bytes, write_dot
 from statecharts.render.graph import build_graph
 from statecharts.render.plantuml import to_plantuml
 
-__all__ = ["RenderError", "render_chart"]
+__all__ = ["RenderError", "chart_bytes", "render_chart"]
+
+#: every format a diagram can be written in (Graphviz's, plus PlantUML text)
+ALL_FORMATS = (*FORMATS, "puml")
 
 
 def render_chart(
@@ -42,3 +45,21 @@ def render_chart(
         )
     write_dot(build_graph(model, coverage=states, fired=transitions), path, rankdir=rankdir)
     return path
+
+
+def chart_bytes(
+    model: ChartModel,
+    fmt: str,
+    *,
+    rankdir: str = "TB",
+    states: Mapping[str, bool] | None = None,
+    transitions: Mapping[int, bool] | None = None,
+) -> bytes:
+    """The diagram of ``model`` in format ``fmt`` (one of :data:`ALL_FORMATS`), for ``-o -`` (stdout).
+
+    :raises RenderError: unknown format, Graphviz missing (for svg/png/pdf) or failing.
+    """
+    fmt = fmt.lower()
+    if fmt == "puml":
+        return to_plantuml(model).encode("utf-8")
+    return dot_bytes(build_graph(model, coverage=states, fired=transitions), fmt, rankdir=rankdir)

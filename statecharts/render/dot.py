@@ -91,7 +91,11 @@ def _edge(edge: Edge) -> pydot.Edge:
     attrs: dict[str, Any] = dict(fontname=_FONT, fontsize="9", color="#37474f", arrowsize="0.7")
     if edge.label:
         text = edge.label.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+        # a clipped edge (lhead/ltail) is routed to the cluster border after dot placed its label
+        # node, which then floats away from the drawn line; an xlabel is placed on the final spline
         attrs["label"] = f'"{text}"'
+        if edge.lhead or edge.ltail:
+            attrs["decorate"] = "true"
     attrs["tooltip"] = attrs["labeltooltip"] = _tooltip(edge.tooltip)
     if edge.lhead:
         attrs["lhead"] = edge.lhead
@@ -125,6 +129,32 @@ def to_dot(graph: ChartGraph, *, rankdir: str = "TB") -> pydot.Dot:
     return dot
 
 
+def dot_bytes(graph: ChartGraph, fmt: str, *, rankdir: str = "TB", name: str | Path = "-") -> bytes:
+    """The diagram in format ``fmt`` (:data:`FORMATS`) as bytes: DOT text, or Graphviz's output.
+
+    :param name: the file (or ``-`` for stdout) the bytes are for, named in error messages.
+    :raises RenderError: unknown format, Graphviz missing for svg/png/pdf, or Graphviz failing.
+    """
+    if fmt not in FORMATS:
+        raise RenderError(f"unknown diagram format {fmt!r}; use svg, png, pdf, dot or puml", file=name)
+    dot = to_dot(graph, rankdir=rankdir)
+    if fmt == "dot":
+        return str(dot.to_string()).encode("utf-8")
+    if shutil.which("dot") is None:
+        raise RenderError(
+            f"Graphviz 'dot' is not on PATH, needed for .{fmt} (install it: apt-get install "
+            "graphviz); .dot and .puml output work without it",
+            file=name,
+        )
+    try:
+        data: bytes = dot.create(format=fmt, prog="dot")  # type: ignore[assignment]  # hinted str, returns bytes
+    except Exception as exc:  # pydot raises bare exceptions with Graphviz's stderr
+        raise RenderError(
+            f"Graphviz failed: {str(exc).strip().splitlines()[-1] if str(exc).strip() else exc}", file=name
+        ) from None
+    return data
+
+
 def write_dot(graph: ChartGraph, path: Path, *, rankdir: str = "TB") -> None:
     """Write ``graph`` to ``path`` in the format of its suffix (:data:`FORMATS`).
 
@@ -135,20 +165,4 @@ def write_dot(graph: ChartGraph, path: Path, *, rankdir: str = "TB") -> None:
         raise RenderError(
             f"unknown diagram format {path.suffix!r}; use .svg, .png, .pdf, .dot or .puml", file=path
         )
-    dot = to_dot(graph, rankdir=rankdir)
-    if fmt == "dot":
-        path.write_text(dot.to_string(), encoding="utf-8")
-        return
-    if shutil.which("dot") is None:
-        raise RenderError(
-            f"Graphviz 'dot' is not on PATH, needed for .{fmt} (install it: apt-get install "
-            "graphviz); .dot and .puml output work without it",
-            file=path,
-        )
-    try:
-        data: bytes = dot.create(format=fmt, prog="dot")  # type: ignore[assignment]  # hinted str, returns bytes
-    except Exception as exc:  # pydot raises bare exceptions with Graphviz's stderr
-        raise RenderError(
-            f"Graphviz failed: {str(exc).strip().splitlines()[-1] if str(exc).strip() else exc}", file=path
-        ) from None
-    path.write_bytes(data)
+    path.write_bytes(dot_bytes(graph, fmt, rankdir=rankdir, name=path))

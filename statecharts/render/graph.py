@@ -117,7 +117,10 @@ def transition_text(t: TransitionModel, *, limit: int | None = EDGE_TEXT) -> str
 def _entry_lines(state: StateModel) -> tuple[str, ...]:
     lines: list[str] = []
     if state.on_entry:
-        lines += [shorten(_compact(line), BOX_TEXT) for line in state.on_entry.splitlines() if line.strip()]
+        # labelled "entry /" like the exit line (UML); the first line carries the prefix, the others
+        # are indented under it so a two-assignment Moore output still reads as one action
+        entry = [shorten(_compact(line), BOX_TEXT) for line in state.on_entry.splitlines() if line.strip()]
+        lines += ["entry / " + entry[0], *("\u00a0" * 8 + line for line in entry[1:])] if entry else []
     if state.on_exit:
         lines += ["exit / " + shorten(state.on_exit, BOX_TEXT - 7)]
     return tuple(lines)
@@ -171,7 +174,8 @@ def build_graph(
             coverage=state_cov,
         )
         cluster_of[name] = cluster.id
-        if s.kind == "compound":
+        if s.kind == "compound" and s.initial is not None:
+            # no dot for a compound state without `initial` (entered only through its children)
             start = Node(ids[name] + "_init", "initial", "")
             cluster.nodes.append(start)
             anchor[name] = start.id
@@ -181,7 +185,7 @@ def build_graph(
                 cluster.clusters.append(part)
             else:
                 cluster.nodes.append(part)
-        if name not in anchor:  # orthogonal: attach to the first region's anchor
+        if name not in anchor:  # orthogonal, or no initial: attach to the first child's anchor
             first = s.children[0]
             anchor[name] = anchor.get(first, ids[first])
         return cluster
