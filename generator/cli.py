@@ -3,14 +3,19 @@
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import shutil
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from hillclimb.errors import BuildError, GenerationError, SimulationError
+
+if TYPE_CHECKING:
+    from generator.equivalence import EquivalenceReport
 
 #: the lab's headers a --lab-headers folder must hold (SPEC §4)
 LAB_HEADERS = ("irobotNavigationStatechart.h", "irobotSensorTypes.h", "irobotTypes.h")
@@ -96,13 +101,18 @@ def build_command(
 
 
 def equivalence_command(
-    worlds: Annotated[str, typer.Option("--worlds", help="Worlds, comma-separated.")] = "nhc1,nhc3",
+    worlds: Annotated[str, typer.Option(
+        "--worlds", help="Worlds, comma-separated: built-in names (nhc1, nhc3, obstacle-front, "
+        "south-ramp-left) or world YAML files.")] = "nhc1,nhc3",
     generated: Annotated[int, typer.Option("--generated", min=0, help="Generated worlds, seeds 1..N.")] = 20,
-    faults: Annotated[str, typer.Option("--faults", help="Comma-separated fault profiles.")] = "clean,thesis",
+    faults: Annotated[str, typer.Option(
+        "--faults", help="Fault profiles, comma-separated: clean, thesis.")] = "clean,thesis",
     max_time: Annotated[float, typer.Option("--max-time", min=0.1, help="Cap per mission, s.")] = 600.0,
     seed: Annotated[int, typer.Option("--seed", help="Mission seed (faults).")] = 1,
     chart: Annotated[Path | None, typer.Option("--chart", help="Statechart YAML (default: thesis).")] = None,
     param: ParamOption = None,
+    as_json: Annotated[bool, typer.Option(
+        "--json", help="Print one JSON document (every mission, any divergence) instead of text.")] = False,
 ) -> None:
     """Run sismic and C back to back on the same inputs; print a summary or the first divergence."""
     from generator.equivalence import EquivalenceCase, run_cases
@@ -120,13 +130,48 @@ def equivalence_command(
     cases += [EquivalenceCase(world=f"generated:{g}", faults=f, seed=seed)
               for g in range(1, generated + 1) for f in profiles]
     reports = run_cases(cases, chart=chart, params=parse_param_assignments(param or []), max_time=max_time,
-                        progress=lambda r: typer.echo(r.summary()))
+                        progress=None if as_json else lambda r: typer.echo(r.summary()))
     bad = [r for r in reports if not r.equivalent]
     ticks = sum(r.ticks for r in reports)
+    if as_json:
+        typer.echo(json.dumps(_equivalence_json(reports, max_time=max_time), indent=1, default=_plain))
+        if bad:
+            raise typer.Exit(1)
+        return
     typer.echo(f"{len(reports) - len(bad)}/{len(reports)} missions identical ({ticks} ticks compared)")
     if bad:
         typer.echo(bad[0].divergence_text())
         raise typer.Exit(1)
+
+
+def _plain(value: Any) -> Any:
+    """JSON form of the numpy scalars a divergence's inputs and variables hold."""
+    if hasattr(value, "item"):
+        return value.item()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def _equivalence_json(reports: list[EquivalenceReport], *, max_time: float) -> dict[str, Any]:
+    missions = [
+        {
+            "world": r.case.world,
+            "faults": r.case.faults,
+            "seed": r.case.seed,
+            "ticks": r.ticks,
+            "configurations": len(r.visited),
+            "outcome": r.outcome,
+            "identical": r.equivalent,
+            "divergence": dataclasses.asdict(r.divergence) if r.divergence is not None else None,
+        }
+        for r in reports
+    ]
+    return {
+        "max_time": max_time,
+        "missions": len(reports),
+        "identical": sum(r.equivalent for r in reports),
+        "ticks": sum(r.ticks for r in reports),
+        "results": missions,
+    }
 
 
 def register(app: typer.Typer) -> None:

@@ -37,6 +37,12 @@ class Odometry(StrEnum):
     lab = "lab"
 
 
+#: the built-in world names for help texts (the files of sim/worlds/, as sim.world.builtin lists them;
+#: globbed here so that `--help` does not import the world format and its schema validator)
+_WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
+BUILTIN_WORLDS = ", ".join(sorted(p.stem for p in _WORLDS_DIR.glob("*.yaml")))
+
+
 def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
     if path.suffix.lower() not in allowed:
         raise SimulationError(f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option)
@@ -47,7 +53,12 @@ def run(
         ControllerKind, typer.Option("--controller", "-c", help="Which controller drives the robot.")
     ] = ControllerKind.sismic,
     world: Annotated[
-        str, typer.Option("--world", "-w", help="Built-in world name or world YAML file.")
+        str,
+        typer.Option(
+            "--world",
+            "-w",
+            help=f"Built-in world ({BUILTIN_WORLDS}) or a world YAML file.",
+        ),
     ] = "nhc1",
     seed: Annotated[
         int, typer.Option("--seed", "-s", help="Seed of the run (faults, jitter, bounce turns).")
@@ -226,15 +237,33 @@ worlds_app = typer.Typer(help="Built-in and generated worlds.", no_args_is_help=
 
 
 @worlds_app.command("list")
-def worlds_list() -> None:
+def worlds_list(
+    as_json: Annotated[bool, typer.Option("--json", help="Print the worlds as one JSON array.")] = False,
+) -> None:
     """List the built-in worlds."""
     from sim.world.builtin import builtin_world_names, load_world
 
+    rows = []
     for name in builtin_world_names():
         w = load_world(name)
+        rows.append(
+            {
+                "name": name,
+                "arena": list(w.arena),
+                "width": w.arena[2] - w.arena[0],
+                "depth": w.arena[3] - w.arena[1],
+                "solids": len(w.solids),
+                "boxes": len(w.boxes),
+                "ramps": len(w.ramps()),
+            }
+        )
+    if as_json:
+        typer.echo(json.dumps(rows, indent=1))
+        return
+    for row in rows:
         typer.echo(
-            f"{name:18s} {w.arena[2] - w.arena[0]:.1f} × {w.arena[3] - w.arena[1]:.1f} m, "
-            f"{len(w.solids)} solids, {len(w.boxes)} boxes, {len(w.ramps())} ramp(s)"
+            f"{row['name']:18s} {row['width']:.1f} × {row['depth']:.1f} m, "
+            f"{row['solids']} solids, {row['boxes']} boxes, {row['ramps']} ramp(s)"
         )
 
 
@@ -300,17 +329,31 @@ def trace_check(
 
 
 @trace_app.command("show")
-def trace_show(trace: Annotated[Path, typer.Argument(help="Trace file (.npz).")]) -> None:
+def trace_show(
+    trace: Annotated[Path, typer.Argument(help="Trace file (.npz).")],
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print metadata, ticks and ticks per state as one JSON object.")
+    ] = False,
+) -> None:
     """Summarise a trace: metadata, duration, states visited."""
     from collections import Counter
 
     from sim.trace import Trace
 
     tr = Trace.load(trace)
+    counts = Counter(tr.states())
+    if as_json:
+        summary = {
+            "trace": str(trace),
+            "metadata": tr.metadata,
+            "ticks": len(tr),
+            "states": dict(counts.most_common()),
+        }
+        typer.echo(json.dumps(summary, indent=1, default=str))
+        return
     for key, value in sorted(tr.metadata.items()):
         typer.echo(f"{key}: {value}")
     typer.echo(f"ticks: {len(tr)}")
-    counts = Counter(tr.states())
     for state, ticks in counts.most_common():
         typer.echo(f"  {state:40s} {ticks:8d} ticks")
 

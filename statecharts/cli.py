@@ -6,12 +6,15 @@ import json
 import sys
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from hillclimb.errors import ChartError, ParameterError
 from statecharts.model import ChartModel, Finding
+
+if TYPE_CHECKING:
+    from statecharts.coverage import ChartCoverage
 
 #: chart the coverage command uses when neither ``--chart`` nor the trace metadata names one.
 DEFAULT_CHART = Path(__file__).resolve().parent / "charts" / "controller.yaml"
@@ -156,21 +159,55 @@ def coverage(
     output: Annotated[
         Path | None, typer.Option("--output", "-o", help="Coverage diagram (.svg/.png/.pdf/.dot).")
     ] = None,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print ticks per state and firings per transition as JSON.")
+    ] = False,
 ) -> None:
     """State and transition coverage of a chart over recorded traces, as a table and a diagram."""
     from statecharts.coverage import coverage_from_traces
     from statecharts.render import render_chart
 
+    if output is not None and output.suffix.lower() == ".puml":
+        raise ParameterError(
+            "coverage diagrams are Graphviz only: use .svg, .png, .pdf or .dot", field="--output"
+        )
     model = _chart_for(traces, chart)
     result = coverage_from_traces(model, traces)
+    if output is not None:
+        render_chart(model, output, coverage=result)
+    if as_json:
+        typer.echo(json.dumps(_coverage_json(result, traces), indent=1))
+        if output is not None:
+            typer.echo(f"wrote {output}", err=True)  # stdout holds only the JSON document
+        return
     typer.echo(result.table())
     if output is not None:
-        if output.suffix.lower() == ".puml":
-            raise ParameterError(
-                "coverage diagrams are Graphviz only: use .svg, .png, .pdf or .dot", field="--output"
-            )
-        render_chart(model, output, states=result.states, transitions=result.transitions)
         typer.echo(f"wrote {output}")
+
+
+def _coverage_json(result: ChartCoverage, traces: list[Path]) -> dict[str, object]:
+    model = result.model
+    states_ratio, transitions_ratio = result.ratio()
+    return {
+        "chart": model.name,
+        "traces": [str(p) for p in traces],
+        "state_coverage": states_ratio,
+        "transition_coverage": transitions_ratio,
+        "states": [
+            {"name": name, "ticks": ticks, "covered": ticks > 0} for name, ticks in result.state_ticks.items()
+        ],
+        "transitions": [
+            {
+                "index": t.index,
+                "source": t.source,
+                "target": t.target,
+                "label": t.label,
+                "fired": result.transition_fired[t.index],
+                "covered": result.transition_fired[t.index] > 0,
+            }
+            for t in model.transitions
+        ],
+    }
 
 
 def diagrams(

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import json
 from pathlib import Path
 from typing import Annotated
 
@@ -36,12 +38,15 @@ def register(app: typer.Typer) -> None:
             float | None, typer.Option("--max-time", help="Override the time cap (s).")
         ] = None,
         controller: Annotated[
-            str | None, typer.Option("--controller", help="Override: sismic, c, bounce.")
+            str | None, typer.Option("--controller", help="Override the controller: sismic, c, bounce.")
         ] = None,
         faults: Annotated[
             str | None, typer.Option("--faults", help="Override the sensor fault profile: clean, thesis.")
         ] = None,
         quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress bar.")] = False,
+        as_json: Annotated[
+            bool, typer.Option("--json", help="Print the summary as one JSON object (progress: stderr).")
+        ] = False,
     ) -> None:
         """Run a parameter sweep; resumes where a stopped sweep left off."""
         from hillclimb.experiments.executor import run_sweep
@@ -55,6 +60,10 @@ def register(app: typer.Typer) -> None:
         summary = run_sweep(
             loaded, db=output, workers=workers, scheduler=scheduler, dask_local=dask_local, progress=not quiet
         )
+        if as_json:
+            document = {"spec": loaded.name, "database": str(output), **dataclasses.asdict(summary)}
+            typer.echo(json.dumps(document, sort_keys=True))
+            return
         typer.echo(
             f"{loaded.name}: {summary.total} runs, {summary.skipped} already done, {summary.ran} run now "
             f"in {summary.wall_time:.1f} s -> {output}"

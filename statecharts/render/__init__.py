@@ -8,11 +8,15 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from statecharts.model import ChartModel
 from statecharts.render.dot import FORMATS, RenderError, dot_bytes, write_dot
-from statecharts.render.graph import build_graph
+from statecharts.render.graph import ChartGraph, build_graph
 from statecharts.render.plantuml import to_plantuml
+
+if TYPE_CHECKING:
+    from statecharts.coverage import ChartCoverage
 
 __all__ = ["RenderError", "chart_bytes", "render_chart"]
 
@@ -27,12 +31,15 @@ def render_chart(
     rankdir: str = "TB",
     states: Mapping[str, bool] | None = None,
     transitions: Mapping[int, bool] | None = None,
+    coverage: ChartCoverage | None = None,
 ) -> Path:
     """Draw ``model`` into ``path``, format from the suffix.
 
     :param rankdir: Graphviz layout direction (``TB`` or ``LR``).
     :param states: coverage colouring, state name → covered (``None``: no colouring).
     :param transitions: coverage colouring, transition index → covered.
+    :param coverage: a coverage result: colours, ticks per state, firings per edge and a legend
+        (overrides ``states`` and ``transitions``).
     :raises RenderError: unknown format, Graphviz missing (for svg/png/pdf) or failing.
     """
     path = Path(path)
@@ -43,8 +50,25 @@ def render_chart(
         raise RenderError(
             f"unknown diagram format {path.suffix!r}; use .svg, .png, .pdf, .dot or .puml", file=path
         )
-    write_dot(build_graph(model, coverage=states, fired=transitions), path, rankdir=rankdir)
+    write_dot(_graph(model, states, transitions, coverage), path, rankdir=rankdir)
     return path
+
+
+def _graph(
+    model: ChartModel,
+    states: Mapping[str, bool] | None,
+    transitions: Mapping[int, bool] | None,
+    coverage: ChartCoverage | None,
+) -> ChartGraph:
+    if coverage is None:
+        return build_graph(model, coverage=states, fired=transitions)
+    return build_graph(
+        model,
+        coverage=coverage.states,
+        fired=coverage.transitions,
+        state_counts=coverage.state_ticks,
+        fired_counts=coverage.transition_fired,
+    )
 
 
 def chart_bytes(
@@ -54,6 +78,7 @@ def chart_bytes(
     rankdir: str = "TB",
     states: Mapping[str, bool] | None = None,
     transitions: Mapping[int, bool] | None = None,
+    coverage: ChartCoverage | None = None,
 ) -> bytes:
     """The diagram of ``model`` in format ``fmt`` (one of :data:`ALL_FORMATS`), for ``-o -`` (stdout).
 
@@ -62,4 +87,4 @@ def chart_bytes(
     fmt = fmt.lower()
     if fmt == "puml":
         return to_plantuml(model).encode("utf-8")
-    return dot_bytes(build_graph(model, coverage=states, fired=transitions), fmt, rankdir=rankdir)
+    return dot_bytes(_graph(model, states, transitions, coverage), fmt, rankdir=rankdir)

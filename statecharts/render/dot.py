@@ -25,9 +25,13 @@ def _q(text: str) -> str:
     return html.escape(text, quote=True)
 
 
-def _label(title: str, lines: tuple[str, ...], *, bold: bool = True) -> str:
+def _label(title: str, lines: tuple[str, ...], *, bold: bool = True, count: int | None = None) -> str:
     head = f"<b>{_q(title)}</b>" if bold else _q(title)
     rows = [f'<tr><td align="center">{head}</td></tr>']
+    if count is not None:  # coverage diagram: ticks active, under the name
+        colour = _COVER["covered" if count else "uncovered"][0]
+        ticks = f'<font point-size="9" color="{colour}">{count:,} ticks</font>'
+        rows.append(f'<tr><td align="center">{ticks}</td></tr>')
     if lines:
         rows.append("<hr/>")
         rows += [f'<tr><td align="left"><font point-size="9">{_q(line)}</font></td></tr>' for line in lines]
@@ -59,7 +63,8 @@ def _node(node: Node) -> pydot.Node:
     attrs.setdefault("style", '"rounded,filled"')
     if node.kind == "final":
         attrs["peripheries"] = "2"
-    return pydot.Node(node.id, shape="box", margin="0.08,0.04", label=_label(node.title, node.lines), **attrs)
+    label = _label(node.title, node.lines, count=node.count)
+    return pydot.Node(node.id, shape="box", margin="0.08,0.04", label=label, **attrs)
 
 
 def _cluster(cluster: Cluster) -> pydot.Cluster:
@@ -71,7 +76,7 @@ def _cluster(cluster: Cluster) -> pydot.Cluster:
         style += ",dashed" if "dashed" not in style else ""
     sub = pydot.Cluster(
         cluster.id.removeprefix("cluster_"),
-        label=_label(cluster.title, cluster.lines),
+        label=_label(cluster.title, cluster.lines, count=cluster.count),
         style=f'"{style},filled"',
         color=colour,
         fillcolor=fill,
@@ -89,8 +94,11 @@ def _cluster(cluster: Cluster) -> pydot.Cluster:
 
 def _edge(edge: Edge) -> pydot.Edge:
     attrs: dict[str, Any] = dict(fontname=_FONT, fontsize="9", color="#37474f", arrowsize="0.7")
-    if edge.label:
-        text = edge.label.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+    label = edge.label
+    if edge.count is not None:  # coverage diagram: times fired, first on the label
+        label = f"×{edge.count:,}" + ("  " + label if label else "")
+    if label:
+        text = label.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
         # a clipped edge (lhead/ltail) is routed to the cluster border after dot placed its label
         # node, which then floats away from the drawn line; an xlabel is placed on the final spline
         attrs["label"] = f'"{text}"'
@@ -126,7 +134,30 @@ def to_dot(graph: ChartGraph, *, rankdir: str = "TB") -> pydot.Dot:
     dot.add_subgraph(_cluster(graph.top))  # type: ignore[arg-type]  # pydot's hint says Subgraph; it takes a Cluster
     for edge in graph.edges:
         dot.add_edge(_edge(edge))
+    if graph.legend:
+        dot.add_node(_legend())
     return dot
+
+
+def _legend() -> pydot.Node:
+    """The key of a coverage diagram: what the colours, dashes and numbers mean."""
+    ok, never = _COVER["covered"], _COVER["uncovered"]
+    rows = [
+        '<tr><td colspan="2" align="left"><b>coverage</b></td></tr>',
+        f'<tr><td border="1" color="{ok[0]}" bgcolor="{ok[1]}" width="28"> </td>'
+        '<td align="left">state active in some tick / transition fired</td></tr>',
+        f'<tr><td border="1" color="{never[0]}" bgcolor="{never[1]}" style="dashed" width="28"> </td>'
+        '<td align="left">never active / never fired (dashed)</td></tr>',
+        '<tr><td align="right">N ticks</td>'
+        '<td align="left">ticks the state was active (summed over traces)</td></tr>',
+        '<tr><td align="right">×N</td><td align="left">times the transition fired (on its edge)</td></tr>',
+    ]
+    table = (
+        '<<font point-size="9">'
+        '<table border="1" color="#90a4ae" cellborder="0" cellspacing="2" cellpadding="3">'
+        f'{"".join(rows)}</table></font>>'
+    )
+    return pydot.Node("coverage_legend", shape="plaintext", label=table, tooltip='"legend"')
 
 
 def dot_bytes(graph: ChartGraph, fmt: str, *, rankdir: str = "TB", name: str | Path = "-") -> bytes:

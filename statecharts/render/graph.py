@@ -32,6 +32,8 @@ class Node:
     lines: tuple[str, ...] = ()
     tooltip: str = ""
     coverage: Coverage = None
+    #: coverage diagrams: ticks the state was active (``None``: not a coverage diagram)
+    count: int | None = None
 
 
 @dataclass
@@ -47,6 +49,7 @@ class Cluster:
     clusters: list[Cluster] = field(default_factory=list)
     tooltip: str = ""
     coverage: Coverage = None
+    count: int | None = None
 
 
 @dataclass(frozen=True)
@@ -61,15 +64,18 @@ class Edge:
     lhead: str | None = None
     ltail: str | None = None
     coverage: Coverage = None
+    #: coverage diagrams: times the transition fired
+    count: int | None = None
 
 
 @dataclass
 class ChartGraph:
-    """The whole diagram."""
+    """The whole diagram; ``legend`` is set for coverage diagrams (what colours and counts mean)."""
 
     name: str
     top: Cluster
     edges: list[Edge] = field(default_factory=list)
+    legend: bool = False
 
 
 def shorten(text: str, limit: int) -> str:
@@ -142,13 +148,25 @@ def _tooltip(state: StateModel, internal: list[TransitionModel]) -> str:
 
 
 def build_graph(
-    model: ChartModel, *, coverage: Mapping[str, bool] | None = None, fired: Mapping[int, bool] | None = None
+    model: ChartModel,
+    *,
+    coverage: Mapping[str, bool] | None = None,
+    fired: Mapping[int, bool] | None = None,
+    state_counts: Mapping[str, int] | None = None,
+    fired_counts: Mapping[int, int] | None = None,
 ) -> ChartGraph:
     """Describe ``model`` as a graph.
 
     :param coverage: state name → covered, to colour states (``hillclimb coverage``).
     :param fired: transition index → covered, to colour edges.
+    :param state_counts: state name → ticks active, shown in the state (coverage diagrams).
+    :param fired_counts: transition index → times fired, shown on each edge: every transition is its
+        own edge, so two transitions with the same source and target show their own counts.
     """
+
+    def count_text(t: TransitionModel) -> str:
+        return "" if fired_counts is None else f"  ×{fired_counts.get(t.index, 0)}"
+
     ids = {name: _stable_id(name, i) for i, name in enumerate(model.states)}
     anchor: dict[str, str] = {}  # composite state → node id that edges attach to
     cluster_of: dict[str, str] = {}
@@ -159,11 +177,14 @@ def build_graph(
     def visit(name: str, *, region: bool = False) -> Cluster | Node:
         s = model.states[name]
         internal = [t for t in model.transitions_from(name) if t.internal]
-        lines = _entry_lines(s) + tuple(shorten(transition_text(t), 2 * EDGE_TEXT) for t in internal)
+        lines = _entry_lines(s) + tuple(
+            shorten(transition_text(t), 2 * EDGE_TEXT) + count_text(t) for t in internal
+        )
         state_cov = cov(coverage.get(name) if coverage is not None else None)
+        count = state_counts.get(name) if state_counts is not None else None
         if not s.is_composite:
             title = {"shallow_history": "H", "deep_history": "H*"}.get(s.kind, s.name)
-            return Node(ids[name], s.kind, title, lines, _tooltip(s, internal), state_cov)
+            return Node(ids[name], s.kind, title, lines, _tooltip(s, internal), state_cov, count)
         cluster = Cluster(
             "cluster_" + ids[name],
             s.name,
@@ -172,6 +193,7 @@ def build_graph(
             region=region,
             tooltip=_tooltip(s, internal),
             coverage=state_cov,
+            count=count,
         )
         cluster_of[name] = cluster.id
         if s.kind == "compound" and s.initial is not None:
@@ -193,7 +215,7 @@ def build_graph(
     top = visit(model.root)
     if isinstance(top, Node):
         top = Cluster("cluster_" + ids[model.root], model.root, nodes=[top])
-    graph = ChartGraph(model.name, top)
+    graph = ChartGraph(model.name, top, legend=coverage is not None or fired is not None)
     for s in model.states.values():
         if s.kind == "compound" and s.initial is not None and s.initial in model.states:
             graph.edges.append(
@@ -223,6 +245,7 @@ def build_graph(
                 lhead=lhead,
                 ltail=ltail,
                 coverage=cov(fired.get(t.index) if fired is not None else None),
+                count=fired_counts.get(t.index, 0) if fired_counts is not None else None,
             )
         )
     return graph
