@@ -147,7 +147,16 @@ def run(
             f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
             f" after {result.mission_time:.0f} s"
         )
-        save_world_picture(the_world, plot, trajectory=result.trace.xy(), title=title)
+        from runtime.trace_phases import trace_events, trace_phases
+
+        save_world_picture(
+            the_world,
+            plot,
+            trajectory=result.trace.xy(),
+            title=title,
+            phases=trace_phases(result.trace),
+            events=trace_events(result.trace),
+        )
     summary = {
         "world": the_world.name,
         "controller": controller.value,

@@ -1,6 +1,8 @@
-"""Top view of a world (matplotlib, Agg, no pyplot state): floor, solids shaded by height with a colour
-bar, ramps shaded along the slope with an up-slope arrow and their top edge (a drop) marked, blocks,
-the start pose, and optionally a trajectory and named markers."""
+"""Top view of a world (matplotlib, Agg, no pyplot state): floor, walls and blocks shaded by height on a
+grey scale, ramps shaded along the slope on a separate colour scale (so a 0.31 m wall never looks like the
+middle of a ramp) with an up-slope arrow and their top edge (a drop) marked, the start pose, and
+optionally a trajectory coloured by mission phase, events (collisions, pauses) and named markers; every
+mark has a legend entry."""
 
 from __future__ import annotations
 
@@ -9,12 +11,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from matplotlib import colormaps
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.cm import ScalarMappable
-from matplotlib.collections import PolyCollection
-from matplotlib.colors import Normalize
+from matplotlib.collections import LineCollection, PolyCollection
+from matplotlib.colors import ListedColormap, Normalize
 from matplotlib.figure import Figure
+from matplotlib.legend_handler import HandlerPatch
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
 from matplotlib.patches import Polygon as MplPolygon
 
@@ -22,16 +27,45 @@ from hillclimb.errors import WorldError
 from sim.world.model import RampFace, World
 
 ROBOT_RADIUS = 0.165  # SPEC §3
-CMAP = "viridis"
+#: walls and blocks: greys from light (low) to near black (tall); cut so the lowest is still visible
+OBSTACLE_CMAP = ListedColormap(colormaps["Greys"](np.linspace(0.3, 0.95, 256)), name="obstacles")
+#: ramp boards: their own scale from floor level to the top edge (a different hue family from walls)
+RAMP_CMAP = "YlOrBr"
+CMAP = RAMP_CMAP  # kept for callers of the former single scale
 FORMATS = (".png", ".svg", ".pdf")
 _RAMP_STRIPS = 16
+#: trajectory colour per phase (names of :data:`runtime.trace_phases.PHASES`; any other name is grey)
+PHASE_COLOURS = {
+    "search": "#1f77b4",
+    "climb": "#d62728",
+    "descent": "#9467bd",
+    "paused": "#ff7f0e",
+    "done": "#2ca02c",
+}
+#: marker style per event label; other labels get the default star
+EVENT_STYLES: dict[str, dict[str, Any]] = {
+    "collision": {"marker": "x", "color": "#b2182b", "ms": 6, "mew": 1.6, "ls": "none"},
+    "paused": {"marker": "P", "color": "#ff7f0e", "ms": 9, "mec": "black", "mew": 0.6, "ls": "none"},
+}
+_SLOPE_ARROW = "#08306b"
+_DROP = "#d62728"
+_DEFAULT_EVENT = {"marker": "*", "color": "#ff7f0e", "ms": 12, "mec": "black", "ls": "none"}
 
 
-def draw_world(ax: Axes, world: World, *, norm: Normalize | None = None) -> ScalarMappable:
-    """Draw ``world`` into ``ax`` (x/y in metres, equal aspect); returns the height colour mapping so the
-    caller can add a colour bar."""
+def ramp_scale(world: World) -> ScalarMappable:
+    """The colour scale of ramp surfaces: floor level to the highest ramp top edge."""
+    top = max((face.top_height for face in world.ramps()), default=0.0)
+    return ScalarMappable(norm=Normalize(vmin=0.0, vmax=max(0.05, top)), cmap=RAMP_CMAP)
+
+
+def draw_world(
+    ax: Axes, world: World, *, norm: Normalize | None = None, ramps: ScalarMappable | None = None
+) -> ScalarMappable:
+    """Draw ``world`` into ``ax`` (x/y in metres, equal aspect); returns the height colour mapping of the
+    walls and blocks so the caller can add a colour bar (ramps use :func:`ramp_scale`, or ``ramps``)."""
     norm = norm or Normalize(vmin=0.0, vmax=max(0.1, _max_height(world)))
-    mapping = ScalarMappable(norm=norm, cmap=CMAP)
+    mapping = ScalarMappable(norm=norm, cmap=OBSTACLE_CMAP)
+    ramp_mapping = ramps or ramp_scale(world)
     xmin, ymin, xmax, ymax = world.arena
     ax.add_patch(
         Rectangle(
@@ -51,7 +85,7 @@ def draw_world(ax: Axes, world: World, *, norm: Normalize | None = None) -> Scal
             )
         )
     for face in world.ramps():
-        _draw_ramp(ax, face, mapping)
+        _draw_ramp(ax, face, ramp_mapping)
     for blk in world.blocks():
         corners = blk.corners()
         hull = _convex_hull(corners[:, :2])
@@ -119,39 +153,126 @@ def save_world_picture(
     trajectory: np.ndarray | None = None,
     title: str | None = None,
     markers: dict[str, tuple[float, float]] | None = None,
+    phases: np.ndarray | None = None,
+    events: dict[str, np.ndarray] | None = None,
 ) -> None:
-    """Write the top view to ``path`` (.png, .svg or .pdf by extension).
-
-    :param trajectory: robot centre positions, shape (N, 2), world metres; start and end are marked.
-    :param markers: labelled points, ``{label: (x, y)}`` (e.g. where the hill was detected).
-    """
+    """Write the top view (:func:`world_figure`) to ``path`` (.png, .svg or .pdf by extension)."""
     path = Path(path)
     if path.suffix.lower() not in FORMATS:
         raise WorldError(
             f"picture format {path.suffix!r} not supported; use one of {', '.join(FORMATS)}", field="output"
         )
-    xmin, ymin, xmax, ymax = world.arena
-    aspect = (ymax - ymin) / max(1e-9, xmax - xmin)
-    fig = Figure(figsize=(8.0, max(3.0, min(14.0, 6.8 * aspect + 1.0))), layout="constrained")
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
-    mapping = draw_world(ax, world)
-    if trajectory is not None:
-        xy = np.asarray(trajectory, dtype=float).reshape(-1, 2)
-        if len(xy):
-            ax.plot(xy[:, 0], xy[:, 1], color="#1f77b4", lw=1.1, alpha=0.9, zorder=10, label="trajectory")
-            ax.plot(*xy[0], "o", color="#2ca02c", ms=7, mec="black", zorder=11, label="trajectory start")
-            ax.plot(*xy[-1], "X", color="#d62728", ms=9, mec="black", zorder=11, label="trajectory end")
-            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=3, fontsize=8, frameon=False)
-    for label, (mx, my) in (markers or {}).items():
-        ax.plot(mx, my, "*", color="#ff7f0e", ms=12, mec="black", zorder=12)
-        ax.annotate(label, (mx, my), xytext=(5, 5), textcoords="offset points", fontsize=8, zorder=12)
-    fig.colorbar(mapping, ax=ax, shrink=0.8, label="height above floor (m)")
-    ax.set_title(title if title is not None else world.name)
+    fig = world_figure(
+        world, trajectory=trajectory, title=title, markers=markers, phases=phases, events=events
+    )
     try:
         fig.savefig(path, dpi=130)
     except OSError as exc:
         raise WorldError(f"cannot write picture: {exc.strerror}", file=path) from None
+
+
+def world_figure(
+    world: World,
+    *,
+    trajectory: np.ndarray | None = None,
+    title: str | None = None,
+    markers: dict[str, tuple[float, float]] | None = None,
+    phases: np.ndarray | None = None,
+    events: dict[str, np.ndarray] | None = None,
+) -> Figure:
+    """The top view as a matplotlib figure (Agg canvas), with a legend entry for every mark.
+
+    :param trajectory: robot centre positions, shape (N, 2), world metres; start and end are marked.
+    :param markers: labelled points, ``{label: (x, y)}`` (e.g. where the hill was detected).
+    :param phases: ``(N,)`` phase name per trajectory point (:data:`PHASE_COLOURS`); the trajectory is
+        coloured by it, one legend entry per phase that occurs.
+    :param events: ``{label: (K, 2) positions}`` drawn with :data:`EVENT_STYLES` (``collision``,
+        ``paused``), legend entry with the count.
+    """
+    xmin, ymin, xmax, ymax = world.arena
+    aspect = (ymax - ymin) / max(1e-9, xmax - xmin)
+    # wide enough for the two colour bars beside a square arena, tall enough for the legend below it
+    fig = Figure(figsize=(9.8, max(3.0, min(14.0, 6.6 * aspect + 1.8))), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    ramps = ramp_scale(world)
+    mapping = draw_world(ax, world, ramps=ramps)
+    handles: list[Any] = _world_handles(world)
+    if trajectory is not None:
+        xy = np.asarray(trajectory, dtype=float).reshape(-1, 2)
+        if len(xy):
+            handles += _draw_trajectory(ax, xy, phases)
+            handles.append(ax.plot(*xy[0], "o", color="#2ca02c", ms=7, mec="black", zorder=11,
+                                   label="trajectory start")[0])
+            handles.append(ax.plot(*xy[-1], "X", color="#d62728", ms=9, mec="black", zorder=11,
+                                   label="trajectory end")[0])
+    for label, points in (events or {}).items():
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        if len(pts):
+            style = EVENT_STYLES.get(label, _DEFAULT_EVENT)
+            (line,) = ax.plot(pts[:, 0], pts[:, 1], zorder=12, label=f"{label} ({len(pts)})", **style)
+            handles.append(line)
+    for label, (mx, my) in (markers or {}).items():
+        ax.plot(mx, my, "*", color="#ff7f0e", ms=12, mec="black", zorder=12)
+        ax.annotate(label, (mx, my), xytext=(5, 5), textcoords="offset points", fontsize=8, zorder=12)
+    fig.legend(
+        handles=handles,
+        handler_map={FancyArrowPatch: HandlerPatch(patch_func=_arrow_legend)},
+        loc="outside lower center",  # constrained layout keeps room for it below the axes
+        ncol=4,
+        fontsize=7.5,
+        frameon=False,
+    )
+    fig.colorbar(mapping, ax=ax, shrink=0.7, pad=0.01, label="wall / block height (m)")
+    if world.ramps():
+        fig.colorbar(ramps, ax=ax, shrink=0.7, pad=0.01, label="ramp surface height (m)")
+    ax.set_title(title if title is not None else world.name)
+    return fig
+
+
+def _world_handles(world: World) -> list[Any]:
+    """Legend entries for the marks every world picture has: start pose, and per ramp its slope arrow
+    and its top edge (a drop)."""
+    handles: list[Any] = [
+        Line2D([], [], marker="o", ls="none", mfc="white", mec="#d62728", mew=1.5, ms=9,
+               label="start pose (arrow: heading)")
+    ]
+    if world.ramps():
+        handles.append(FancyArrowPatch((0, 0), (1, 0), color=_SLOPE_ARROW, label="ramp: up-slope direction"))
+        handles.append(Line2D([], [], color=_DROP, lw=3.0, label="ramp top edge (a drop)"))
+    return handles
+
+
+def _arrow_legend(legend: Any, orig_handle: Any, xdescent: float, ydescent: float, width: float,
+                  height: float, fontsize: float) -> FancyArrowPatch:
+    return FancyArrowPatch((-xdescent, height / 2 - ydescent), (width - xdescent, height / 2 - ydescent),
+                           arrowstyle="-|>", mutation_scale=12, color=_SLOPE_ARROW, lw=1.8)
+
+
+def _draw_trajectory(ax: Axes, xy: np.ndarray, phases: np.ndarray | None) -> list[Any]:
+    """The path as one polyline per run of equal phase (a run of 7 200 s is ~480 000 points but only a
+    few runs, so this stays cheap); returns one legend entry per phase drawn."""
+    if phases is None:
+        return ax.plot(xy[:, 0], xy[:, 1], color=PHASE_COLOURS["search"], lw=1.1, alpha=0.9, zorder=10,
+                       label="trajectory")
+    names = np.asarray(phases).astype(str)
+    if len(names) != len(xy):
+        raise WorldError(f"{len(names)} phases for {len(xy)} trajectory points", field="phases")
+    cuts = np.flatnonzero(names[1:] != names[:-1]) + 1
+    starts, ends = np.concatenate(([0], cuts)), np.concatenate((cuts, [len(xy)]))
+    runs: dict[str, list[np.ndarray]] = {}
+    for a, b in zip(starts, ends, strict=True):
+        # each run ends at the next run's first point so the path has no gaps
+        runs.setdefault(str(names[a]), []).append(xy[a : min(b + 1, len(xy))])
+    order = [*PHASE_COLOURS, *sorted(set(runs) - set(PHASE_COLOURS))]
+    handles = []
+    for name in order:
+        if name not in runs:
+            continue
+        colour = PHASE_COLOURS.get(name, "#7f7f7f")
+        ax.add_collection(LineCollection(runs[name], colors=colour, linewidths=1.2, alpha=0.9, zorder=10))
+        handles.append(Line2D([], [], color=colour, lw=2.0, label=f"trajectory: {name}"))
+    return handles
 
 
 def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
@@ -178,13 +299,13 @@ def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
             tuple((foot + 0.85 * (top - foot))[:2]),
             arrowstyle="-|>",
             mutation_scale=18,
-            color="white",
+            color=_SLOPE_ARROW,
             lw=2.2,
             zorder=6,
         )
     )
     edge = np.array([face.point(face.length, 0), face.point(face.length, w)])
-    ax.plot(edge[:, 0], edge[:, 1], color="#d62728", lw=3.0, zorder=6, solid_capstyle="butt")
+    ax.plot(edge[:, 0], edge[:, 1], color=_DROP, lw=3.0, zorder=6, solid_capstyle="butt")
     box_style = {"boxstyle": "round,pad=0.2", "facecolor": "white", "edgecolor": "none", "alpha": 0.8}
     out = np.asarray(face.e_u[:2]) / max(1e-12, float(np.linalg.norm(face.e_u[:2])))
     ax.annotate(
@@ -213,7 +334,8 @@ def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
 
 
 def _max_height(world: World) -> float:
-    hs = [s.height for s in world.solids] + [float(b.corners()[:, 2].max()) for b in world.boxes]
+    # walls and blocks only: ramps have their own scale (ramp_scale)
+    hs = [s.height for s in world.solids] + [float(b.corners()[:, 2].max()) for b in world.blocks()]
     return max(hs, default=0.0)
 
 
