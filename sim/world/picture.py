@@ -37,7 +37,7 @@ _RAMP_STRIPS = 16
 #: trajectory colour per phase (names of :data:`runtime.trace_phases.PHASES`; any other name is grey)
 PHASE_COLOURS = {
     "search": "#1f77b4",
-    "climb": "#d62728",
+    "climb": "#e7298a",  # not the red of the drop edge
     "descent": "#9467bd",
     "paused": "#ff7f0e",
     "done": "#2ca02c",
