@@ -4,14 +4,19 @@ Per spec: a table per setting and world (n, success rate with Wilson 95 % interv
 Kaplan–Meier median and IQR of mission and search time with unfinished runs censored at the cap,
 restricted mean, log-rank p against the thesis default) beside the thesis's number (SPEC §6), then
 success-rate bars, survival curves, mission-time distributions, and the best, median and worst runs
-re-run with trace recording and drawn over their world. Both outputs are rendered from one list of
-blocks, so they always say the same thing.
+re-run with trace recording and drawn over their world. The blocks become Markdown, and the HTML page
+is that Markdown rendered by markdown-it-py (CommonMark + tables) into a jinja2 page template, its images
+embedded as data URIs — so both outputs always say the same thing.
+
+Times are written ``647 s``, grouped by thousands (``1 200 s``); a bound the Kaplan–Meier curve did not
+reach (unfinished runs censored at the cap) is ``>7 200 s``, so an interval reads ``[647 s, >7 200 s]``.
 """
 
 from __future__ import annotations
 
 import base64
-import html
+import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -53,12 +58,30 @@ def _label(setting: Setting, varying: list[str]) -> str:
     return ", ".join(parts) or "default"
 
 
+def _group(value: float) -> str:
+    """``1200`` → ``1 200`` (thousands grouped by a space, as the thesis's tables are read)."""
+    return f"{value:,.0f}".replace(",", " ")
+
+
 def _seconds(value: float | None, cap: float) -> str:
-    return f"> {cap:g}" if value is None else f"{value:.0f}"
+    """A time, or ``>cap`` when the survival curve never got there (censored at the cap)."""
+    return f">{_group(cap)} s" if value is None else f"{_group(value)} s"
 
 
 def _quartiles(s: Any) -> str:
-    return f"{_seconds(s.median, s.cap)} [{_seconds(s.q1, s.cap)}–{_seconds(s.q3, s.cap)}]"
+    return f"{_seconds(s.median, s.cap)} [{_seconds(s.q1, s.cap)}, {_seconds(s.q3, s.cap)}]"
+
+
+def _thesis(value: str | None) -> str:
+    """The thesis's search duration (``655.8*``) in the report's units (``655.8 s*``); ``—`` stays."""
+    if value is None:
+        return ""
+    match = re.fullmatch(r"([0-9]+(?:\.[0-9]+)?)(\*?)", value)
+    if match is None:
+        return value
+    number, star = match.groups()
+    whole, _, frac = number.partition(".")
+    return f"{_group(float(whole))}{'.' + frac if frac else ''} s{star}"
 
 
 def _record(row: dict[str, Any]) -> RunRecord:
@@ -94,11 +117,11 @@ def _spec_blocks(
         (
             "p",
             f"Controller `{spec.controller}`, faults `{spec.faults}`, start jitter "
-            f"{spec.position_sd:g} m / {spec.heading_sd_deg:g}°, time cap {cap:g} s, "
-            f"{len(runs)} runs (conditions hash `{spec_hash}`). Times in s; medians and "
-            "IQR are Kaplan–Meier with unfinished runs censored at the cap; "
-            "`> cap` = not reached. Log-rank p on mission time against the thesis "
-            f"default ({_label(spec.baseline, [])}).",
+            f"{spec.position_sd:g} m / {spec.heading_sd_deg:g}°, time cap {_group(cap)} s, "
+            f"{len(runs)} runs (conditions hash `{spec_hash}`). Medians and "
+            "quartiles [Q1, Q3] are Kaplan–Meier with unfinished runs censored at the cap; "
+            f"`>{_group(cap)} s` = the curve never got there. Log-rank p on mission time against the "
+            f"thesis default ({_label(spec.baseline, [])}).",
         ),
     ]
     header = [
@@ -107,11 +130,11 @@ def _spec_blocks(
         "n",
         "success [95 % CI]",
         "outcomes",
-        "mission median [IQR]",
-        "search median [IQR]",
+        "search median [Q1, Q3]",
+        "thesis search",  # beside the measured search median it compares to
+        "mission median [Q1, Q3]",
         "mission RMST",
         "log-rank p",
-        "thesis",
     ]
     rows = []
     for s in settings:
@@ -130,21 +153,22 @@ def _spec_blocks(
                     _label(s, varying),
                     w,
                     str(m.n),
-                    f"{m.success_rate:.0%} [{m.success_low:.0%}–{m.success_high:.0%}]",
+                    f"{m.success_rate:.0%} [{m.success_low:.0%}, {m.success_high:.0%}]",
                     outcomes,
-                    _quartiles(m.mission),
                     _quartiles(m.search),
-                    f"{m.mission.restricted_mean:.0f}",
+                    _thesis(thesis_result(s.as_dict(), w)),
+                    _quartiles(m.mission),
+                    f"{_group(m.mission.restricted_mean)} s",
                     p,
-                    thesis_result(s.as_dict(), w) or "",
                 ]
             )
     blocks.append(Table(header, rows))
     blocks.append(
         (
             "p",
-            "Thesis column: search duration of the thesis's runs (Tables 4.1–4.3), `*` = hill "
-            "found but the climb failed, `—` = hill not found; two runs per setting.",
+            "Thesis search: search duration of the thesis's runs (Tables 4.1–4.3), to compare with "
+            "the search median beside it; `*` = hill found but the climb failed, `—` = hill not "
+            "found; two runs per setting (empty: the thesis has no such setting).",
         )
     )
     labels = [_label(s, varying) for s in settings]
@@ -197,19 +221,46 @@ def _figures(
     axes[0][-1].legend(fontsize=7)
     curves = _save(fig, out / f"{tag}-survival.png")
 
-    fig, axes = plt.subplots(1, len(worlds), figsize=(5 * len(worlds), 3.5), squeeze=False, sharey=True)
-    for ax, w in zip(axes[0], worlds, strict=True):
-        data = [[r.mission_time for r in groups[(s.key, w)] if r.outcome == "success"] for s in settings]
-        ax.boxplot([d or [float("nan")] for d in data], showfliers=True)
-        ax.set_xticks(range(1, len(settings) + 1), labels, rotation=20, ha="right", fontsize=7)
-        ax.set(title=f"{w}: successful runs", ylabel="mission time (s)")
-    dist = _save(fig, out / f"{tag}-mission-times.png")
-    return [
+    blocks: list[Block] = [
         ("h3", "Plots"),
         Image(bars, "Success rate per setting"),
         Image(curves, "Kaplan–Meier curves of mission time (censored at the cap)"),
-        Image(dist, "Mission time of the successful runs"),
     ]
+    dist = _distribution(settings, worlds, labels, groups, out / f"{tag}-mission-times.png")
+    if dist is None:
+        blocks.append(("p", "No run succeeded, so there is no distribution of successful mission times."))
+    else:
+        blocks.append(Image(dist, "Mission time of the successful runs (settings without one are left out)"))
+    return blocks
+
+
+def _distribution(
+    settings: Sequence[Setting],
+    worlds: Sequence[str],
+    labels: Sequence[str],
+    groups: dict[tuple[str, str], list[RunRecord]],
+    path: Path,
+) -> Path | None:
+    """Box plots of the successful runs' mission times: one panel per world with a success, one box per
+    setting with a success (no empty slots); ``None`` when nothing succeeded."""
+    panels = []
+    for w in worlds:
+        boxes = [
+            (label, [r.mission_time for r in groups.get((s.key, w), []) if r.outcome == "success"])
+            for s, label in zip(settings, labels, strict=True)
+        ]
+        boxes = [(label, data) for label, data in boxes if data]
+        if boxes:
+            panels.append((w, boxes))
+    if not panels:
+        return None
+    fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 3.5), squeeze=False, sharey=True)
+    for ax, (w, boxes) in zip(axes[0], panels, strict=True):
+        ax.boxplot([data for _label, data in boxes], showfliers=True)
+        ticks = [f"{label}\n(n = {len(data)})" for label, data in boxes]
+        ax.set_xticks(range(1, len(boxes) + 1), ticks, rotation=20, ha="right", fontsize=7)
+        ax.set(title=f"{w}: successful runs", ylabel="mission time (s)")
+    return _save(fig, path)
 
 
 def _save(fig: Any, path: Path) -> Path:
@@ -222,11 +273,9 @@ def _save(fig: Any, path: Path) -> Path:
 def _trajectories(spec: ExperimentSpec, runs: list[dict[str, Any]], out: Path, tag: str) -> list[Block]:
     """Re-run the best, median and worst run (deterministic from the seed) with a trace, and draw it."""
     from hillclimb.experiments.tasks import MissionTask, load_task_world, run_missions_of
+    from runtime.trace_phases import trace_events, trace_phases
+    from sim.world.picture import save_world_picture
 
-    try:
-        from sim.world.picture import save_world_picture
-    except ImportError:
-        return [("p", "(trajectories skipped: sim.world.picture is not available)")]
     ranked = sorted(runs, key=lambda r: (r["outcome"] != "success", r["mission_time"] or 0.0, r["seed"]))
     picks = {"best": ranked[0], "median": ranked[len(ranked) // 2], "worst": ranked[-1]}
     settings = {s.key: s for s in spec.settings}
@@ -238,54 +287,68 @@ def _trajectories(spec: ExperimentSpec, runs: list[dict[str, Any]], out: Path, t
         same = "" if result.outcome == row["outcome"] else f" (re-run gave {result.outcome}!)"
         title = f"{which}: {row['world']} seed {row['seed']}, {row['outcome']}, {row['mission_time']:.0f} s"
         path = out / f"{tag}-trajectory-{which}.png"
+        trace = result.trace
         save_world_picture(
             load_task_world(task.world),
             path,
-            trajectory=None if result.trace is None else result.trace.xy(),
+            trajectory=None if trace is None else trace.xy(),
             title=title,
+            phases=None if trace is None else trace_phases(trace),
+            events=None if trace is None else trace_events(trace),
         )
         blocks.append(Image(path, f"{title} — {row['setting_key'] or 'default setting'}{same}"))
     return blocks
+
+
+#: characters that would change the meaning of a table cell (emphasis, code, cell break, HTML); ``_`` and
+#: brackets are safe in CommonMark here (``DRIVE_SPEED`` is intraword, ``[a, b]`` is no link)
+_MD_SPECIAL = re.compile(r"([\\`*|<])")
+
+
+def _md_text(text: str) -> str:
+    """Table cell text as literal Markdown (``655.8 s*`` must not start an emphasis)."""
+    return _MD_SPECIAL.sub(r"\\\1", text)
 
 
 def _markdown(blocks: list[Block], out: Path) -> str:
     lines = ["# hillclimb experiment report", ""]
     for b in blocks:
         if isinstance(b, Table):
-            lines += ["| " + " | ".join(b.header) + " |", "|" + "---|" * len(b.header)]
-            lines += ["| " + " | ".join(c.replace("|", "\\|") for c in r) + " |" for r in b.rows]
+            lines += ["| " + " | ".join(_md_text(h) for h in b.header) + " |", "|" + "---|" * len(b.header)]
+            lines += ["| " + " | ".join(_md_text(c) for c in r) + " |" for r in b.rows]
         elif isinstance(b, Image):
-            lines.append(f"![{b.caption}]({b.path.relative_to(out)})")
+            lines.append(f'![{_md_text(b.caption)}]({b.path.relative_to(out).as_posix()} "{b.caption}")')
+            lines += ["", f"*{_md_text(b.caption)}*"]
         else:
             lines.append({"h2": "## ", "h3": "### ", "p": ""}[b[0]] + b[1])
         lines.append("")
     return "\n".join(lines)
 
 
-def _html(blocks: list[Block]) -> str:
-    parts = [
-        "<!DOCTYPE html><html><head><meta charset='utf-8'><title>hillclimb report</title><style>"
-        "body{font-family:sans-serif;max-width:75em;margin:auto}table{border-collapse:collapse;font-size:90%}"
-        "td,th{border:1px solid #bbb;padding:2px 6px}img{max-width:100%}</style></head><body>",
-        "<h1>hillclimb experiment report</h1>",
-    ]
-    for b in blocks:
-        if isinstance(b, Table):
-            head = "".join(f"<th>{html.escape(h)}</th>" for h in b.header)
-            body = "".join(
-                "<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in b.rows
-            )
-            parts.append(f"<table><tr>{head}</tr>{body}</table>")
-        elif isinstance(b, Image):
-            data = base64.b64encode(b.path.read_bytes()).decode()
-            parts.append(
-                f"<figure><img src='data:image/png;base64,{data}' alt='{html.escape(b.caption)}'>"
-                f"<figcaption>{html.escape(b.caption)}</figcaption></figure>"
-            )
-        else:
-            tag = {"h2": "h2", "h3": "h3", "p": "p"}[b[0]]
-            parts.append(f"<{tag}>{html.escape(b[1])}</{tag}>")
-    return "\n".join(parts + ["</body></html>"])
+def _embedded_image(self: Any, tokens: Any, idx: int, options: Any, env: dict[str, Any]) -> str:
+    """markdown-it render rule: an image as a data URI read from the report folder (self-contained)."""
+    from markupsafe import escape
+
+    token = tokens[idx]
+    data = base64.b64encode((env["folder"] / str(token.attrGet("src"))).read_bytes()).decode()
+    alt = self.renderInlineAsText(token.children or [], options, env)
+    return f'<img src="data:image/png;base64,{data}" alt="{escape(alt)}">'
+
+
+def _html(markdown: str, out: Path) -> str:
+    """The report page: the Markdown rendered by markdown-it-py into ``templates/report.html.j2``."""
+    import jinja2
+    from markdown_it import MarkdownIt
+
+    md = MarkdownIt("commonmark", {"html": False}).enable("table")
+    md.add_render_rule("image", _embedded_image)
+    body = md.render(markdown, {"folder": out})
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(Path(__file__).resolve().parent / "templates"),
+        autoescape=jinja2.select_autoescape(["html", "j2"]),
+        keep_trailing_newline=True,
+    )
+    return env.get_template("report.html.j2").render(title="hillclimb experiment report", body=body)
 
 
 def write_report(db: str | Path, out: str | Path, *, trajectories: bool = True) -> tuple[Path, Path]:
@@ -303,6 +366,7 @@ def write_report(db: str | Path, out: str | Path, *, trajectories: bool = True) 
     if not blocks:
         blocks = [("p", "No runs in this database.")]
     md, page = out / "report.md", out / "report.html"
-    md.write_text(_markdown(blocks, out))
-    page.write_text(_html(blocks))
+    markdown = _markdown(blocks, out)
+    md.write_text(markdown, encoding="utf-8")
+    page.write_text(_html(markdown, out), encoding="utf-8")
     return md, page
