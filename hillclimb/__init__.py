@@ -5,7 +5,10 @@ Built around the iRobot Create hill-climbing controller of Koschny (Leiden, 2016
 
 from importlib.metadata import PackageNotFoundError, version
 
+#: the distribution name (pyproject.toml): "hillclimb" on the package index is an unrelated project
+DISTRIBUTION = "hillclimb-statecharts"
+
 try:
-    __version__ = version("hillclimb")
+    __version__ = version(DISTRIBUTION)
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0"

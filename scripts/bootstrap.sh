@@ -69,6 +69,11 @@ want="$(sha256sum "$ROOT/pyproject.toml" | cut -d' ' -f1)"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     say "installing hillclimb and its dependencies into $VENV"
     "$VENV/bin/python" -m pip install -q --upgrade pip >/dev/null
+    # the distribution was called "hillclimb" before it became hillclimb-statecharts: drop that old
+    # editable install of this checkout so only one owns the `hillclimb` command
+    if "$VENV/bin/python" -m pip show hillclimb 2>/dev/null | grep -qx "Editable project location: $ROOT"; then
+        "$VENV/bin/python" -m pip uninstall -q -y hillclimb >/dev/null
+    fi
     "$VENV/bin/python" -m pip install -q -e "$ROOT[dev]"
     echo "$want" > "$stamp"
 fi

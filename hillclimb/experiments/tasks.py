@@ -123,7 +123,9 @@ def _versions() -> tuple[str, str, str]:
         except metadata.PackageNotFoundError:
             return "unknown"
 
-    return version("hillclimb"), version("sismic"), version("numpy")
+    from hillclimb import DISTRIBUTION
+
+    return version(DISTRIBUTION), version("sismic"), version("numpy")
 
 
 def _number(value: Any) -> float | None:
