@@ -209,7 +209,7 @@ def _run_with_progress(
 
 
 def show(
-    world: Annotated[str, typer.Argument(help="Built-in world name or world YAML file.")],
+    world: Annotated[str, typer.Argument(help=f"Built-in world ({BUILTIN_WORLDS}) or world YAML file.")],
     output: Annotated[Path, typer.Option("--output", "-o", help="Picture to write (.png, .svg or .pdf).")],
 ) -> None:
     """Draw a world from above: heights shaded, ramp slope direction, start pose."""

@@ -226,7 +226,9 @@ def world_figure(
     fig.colorbar(mapping, ax=ax, shrink=0.7, pad=0.01, label="wall / block height (m)")
     if world.ramps():
         fig.colorbar(ramps, ax=ax, shrink=0.7, pad=0.01, label="ramp surface height (m)")
-    ax.set_title(title if title is not None else world.name)
+    # a figure title: constrained layout keeps room for it (an axes title over an equal-aspect axes
+    # beside two colour bars was clipped at the top edge)
+    fig.suptitle(title if title is not None else world.name)
     return fig
 
 
