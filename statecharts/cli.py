@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 import json
+import sys
+from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from hillclimb.errors import ChartError, ParameterError
 from statecharts.model import ChartModel, Finding
+
+if TYPE_CHECKING:
+    from statecharts.coverage import ChartCoverage
 
 #: chart the coverage command uses when neither ``--chart`` nor the trace metadata names one.
 DEFAULT_CHART = Path(__file__).resolve().parent / "charts" / "controller.yaml"
@@ -21,27 +26,63 @@ def _params(items: list[str]) -> dict[str, str]:
     return parse_param_assignments(items)
 
 
+class DiagramFormat(StrEnum):
+    svg = "svg"
+    png = "png"
+    pdf = "pdf"
+    dot = "dot"
+    puml = "puml"
+
+
+class RankDir(StrEnum):
+    TB = "TB"
+    LR = "LR"
+    BT = "BT"
+    RL = "RL"
+
+
 def render(
     chart: Annotated[Path, typer.Argument(help="Statechart YAML (sismic format).")],
-    output: Annotated[Path, typer.Option("--output", "-o", help="Diagram: .svg, .png, .pdf, .dot or .puml.")],
+    output: Annotated[
+        Path,
+        typer.Option(
+            "--output", "-o", help="Diagram file: .svg, .png, .pdf, .dot or .puml; - writes to stdout."
+        ),
+    ],
+    fmt: Annotated[
+        DiagramFormat | None,
+        typer.Option("--format", "-f", help="svg, png, pdf, dot or puml (default: the suffix of --output)."),
+    ] = None,
     machine: Annotated[
         str | None, typer.Option("--machine", "-m", help="Draw only this compound state.")
     ] = None,
-    rankdir: Annotated[str, typer.Option("--rankdir", help="Graphviz layout direction: TB or LR.")] = "TB",
+    rankdir: Annotated[
+        RankDir, typer.Option("--rankdir", help="Graphviz layout direction: TB, LR, BT or RL.")
+    ] = RankDir.TB,
     param: Annotated[
         list[str] | None, typer.Option("--param", "-p", metavar="NAME=VALUE", help="Override a parameter.")
     ] = None,
 ) -> None:
-    """Draw a statechart (Graphviz through pydot, or PlantUML through sismic)."""
+    """Draw a statechart (Graphviz through pydot, or PlantUML through sismic); `-o -` prints it."""
     from statecharts.loader import load_chart
-    from statecharts.render import render_chart
+    from statecharts.render import chart_bytes, render_chart
 
-    if rankdir not in ("TB", "LR", "BT", "RL"):
-        raise ParameterError(f"--rankdir must be TB, LR, BT or RL, not {rankdir!r}", field="--rankdir")
+    to_stdout = str(output) == "-"
+    if to_stdout and fmt is None:
+        raise ParameterError("writing to stdout (-o -) needs --format svg|png|pdf|dot|puml", field="--format")
+    if fmt is not None and not to_stdout and output.suffix.lower() != "." + fmt.value:
+        raise ParameterError(
+            f"--format {fmt.value} does not match the file name {output.name!r}", field="--format"
+        )
     model = load_chart(chart, params=_params(param or []), lenient=True)
     if machine is not None:
         model = model.machine(machine)
-    render_chart(model, output, rankdir=rankdir)
+    if to_stdout:
+        assert fmt is not None
+        sys.stdout.buffer.write(chart_bytes(model, fmt.value, rankdir=rankdir.value))
+        sys.stdout.flush()
+        return
+    render_chart(model, output, rankdir=rankdir.value)
     typer.echo(f"wrote {output}")
 
 
@@ -118,21 +159,55 @@ def coverage(
     output: Annotated[
         Path | None, typer.Option("--output", "-o", help="Coverage diagram (.svg/.png/.pdf/.dot).")
     ] = None,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print ticks per state and firings per transition as JSON.")
+    ] = False,
 ) -> None:
     """State and transition coverage of a chart over recorded traces, as a table and a diagram."""
     from statecharts.coverage import coverage_from_traces
     from statecharts.render import render_chart
 
+    if output is not None and output.suffix.lower() == ".puml":
+        raise ParameterError(
+            "coverage diagrams are Graphviz only: use .svg, .png, .pdf or .dot", field="--output"
+        )
     model = _chart_for(traces, chart)
     result = coverage_from_traces(model, traces)
+    if output is not None:
+        render_chart(model, output, coverage=result)
+    if as_json:
+        typer.echo(json.dumps(_coverage_json(result, traces), indent=1))
+        if output is not None:
+            typer.echo(f"wrote {output}", err=True)  # stdout holds only the JSON document
+        return
     typer.echo(result.table())
     if output is not None:
-        if output.suffix.lower() == ".puml":
-            raise ParameterError(
-                "coverage diagrams are Graphviz only: use .svg, .png, .pdf or .dot", field="--output"
-            )
-        render_chart(model, output, states=result.states, transitions=result.transitions)
         typer.echo(f"wrote {output}")
+
+
+def _coverage_json(result: ChartCoverage, traces: list[Path]) -> dict[str, object]:
+    model = result.model
+    states_ratio, transitions_ratio = result.ratio()
+    return {
+        "chart": model.name,
+        "traces": [str(p) for p in traces],
+        "state_coverage": states_ratio,
+        "transition_coverage": transitions_ratio,
+        "states": [
+            {"name": name, "ticks": ticks, "covered": ticks > 0} for name, ticks in result.state_ticks.items()
+        ],
+        "transitions": [
+            {
+                "index": t.index,
+                "source": t.source,
+                "target": t.target,
+                "label": t.label,
+                "fired": result.transition_fired[t.index],
+                "covered": result.transition_fired[t.index] > 0,
+            }
+            for t in model.transitions
+        ],
+    }
 
 
 def diagrams(

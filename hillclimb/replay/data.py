@@ -22,17 +22,9 @@ from typing import Any
 import numpy as np
 from shapely.geometry import LineString
 
-from sim.interface import PHASE_CLIMB, PHASE_DONE
+from runtime.trace_phases import PHASES, trace_phases
 from sim.trace import Trace
 
-#: drawing phases of the trajectory, in legend order.
-PHASES = ("search", "climb", "descent", "paused", "done")
-#: the climb machine's way down (thesis 3.3, Figure 3.7): Turn Down and what follows it.
-DESCENT_STATES = frozenset(
-    {"Turn Down", "Drive Down", "Down Avoid Backup", "Down Avoid Turn", "Down Avoid Drive"}
-)
-#: the lab template's pause states (controller.yaml): the robot stands still, the mission is held.
-PAUSE_STATES = frozenset({"Paused", "Paused Held", "Paused Ready", "Resuming"})
 #: trajectory simplification tolerance (m): far below the 0.165 m body radius, invisible on screen.
 SIMPLIFY_TOLERANCE = 0.003
 #: bit of each boolean input in the packed ``bits`` array (order = legend order in the page).
@@ -61,16 +53,12 @@ class Timeline:
 
 
 def tick_phases(trace: Trace) -> np.ndarray:
-    """Per tick the index into :data:`PHASES`: the simulator's phase, refined by the active state
-    into *descent* (climb machine on its way down) and *paused* (lab template pause)."""
+    """Per tick the index into :data:`PHASES` (:func:`runtime.trace_phases.trace_phases`, the phases
+    the mission picture uses too)."""
+    names = trace_phases(trace)
     phase = np.zeros(len(trace), dtype=np.int8)
-    phase[trace.phase == PHASE_CLIMB] = PHASES.index("climb")
-    phase[trace.phase == PHASE_DONE] = PHASES.index("done")
-    descent = np.array([bool(set(label.split("+")) & DESCENT_STATES) for label in trace.state_labels])
-    paused = np.array([bool(set(label.split("+")) & PAUSE_STATES) for label in trace.state_labels])
-    if len(trace.state_labels):
-        phase[descent[trace.state] & (trace.phase == PHASE_CLIMB)] = PHASES.index("descent")
-        phase[paused[trace.state]] = PHASES.index("paused")
+    for k, name in enumerate(PHASES):
+        phase[names == name] = k
     return phase
 
 
