@@ -1,5 +1,6 @@
 """Compile a controller directory (platform layer + core, see :func:`generator.c_layout.assemble`) into
-``libstatechart.so`` or the CyberSim ``libstatechart.dll``, with the warning flags of SPEC §7.
+``libstatechart.so`` or the CyberSim ``libstatechart.dll`` (64-bit, or 32-bit for the 32-bit LabVIEW
+installations many labs run), with the warning flags of SPEC §7.
 
 Builds are cached by a hash of the sources, the flags and the compiler's version, so rebuilding an
 unchanged controller costs a file lookup. Every build also (re)writes a ``Makefile`` in the directory so
@@ -25,12 +26,24 @@ OPTIMIZE = ("-O2",)
 SANITIZE = ("-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g")
 LINUX_SHARED = ("-fPIC", "-fvisibility=hidden", "-DHC_BUILD_DLL", "-shared")
 WINDOWS_SHARED = ("-DHC_BUILD_DLL", "-shared", "-static-libgcc")
+#: i686 does double arithmetic on the x87 stack (80-bit intermediates) unless told otherwise; SSE2
+#: gives the IEEE double rounding of x86-64, so the 32-bit DLL computes what the 64-bit one does
+WINDOWS32_FLOAT = ("-msse2", "-mfpmath=sse")
 MINGW_CC = "x86_64-w64-mingw32-gcc"
 MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
-LIBRARY_NAMES = {"linux": "libstatechart.so", "windows": "libstatechart.dll"}
+MINGW32_CC = "i686-w64-mingw32-gcc"
+MINGW32_OBJDUMP = "i686-w64-mingw32-objdump"
+#: the 32-bit DLL keeps the name CyberSim/LabVIEW load; ``hillclimb build`` copies it as libstatechart32.dll
+LIBRARY_NAMES = {"linux": "libstatechart.so", "windows": "libstatechart.dll",
+                 "windows32": "libstatechart.dll"}
+#: name of the copy ``hillclimb build`` puts into the controller folder (both DLLs can sit side by side)
+FOLDER_NAMES = {**LIBRARY_NAMES, "windows32": "libstatechart32.dll"}
+#: the mingw compiler and objdump of each Windows target
+MINGW = {"windows": (MINGW_CC, MINGW_OBJDUMP), "windows32": (MINGW32_CC, MINGW32_OBJDUMP)}
 #: Debian packages that provide each tool (named in the error when one is missing)
-APT_PACKAGES = {"gcc": "gcc", "clang": "clang", MINGW_CC: "gcc-mingw-w64",
-                MINGW_OBJDUMP: "binutils-mingw-w64", "nm": "binutils"}
+APT_PACKAGES = {"gcc": "gcc", "clang": "clang", MINGW_CC: "gcc-mingw-w64-x86-64",
+                MINGW_OBJDUMP: "binutils-mingw-w64-x86-64", MINGW32_CC: "gcc-mingw-w64-i686",
+                MINGW32_OBJDUMP: "binutils-mingw-w64-i686", "nm": "binutils"}
 #: the CyberSim entry and the simulator's batch entry, plus what CController needs
 REQUIRED_EXPORTS = ("irobotNavigationStatechartSimulation", "hc_step_batch", "hc_simulation_step",
                     "hc_stream_step_batch", "hc_init_batch", "hc_controller_size", "hc_controller_alignment",
@@ -73,19 +86,20 @@ def _compiler(target: str, cc: str) -> str:
         if cc not in ("gcc", "clang") and not Path(cc).name.startswith(("gcc", "clang", "cc")):
             raise BuildError(f"unknown compiler {cc!r}; expected 'gcc' or 'clang'", field="cc")
         return cc
-    if target == "windows":
-        if cc not in ("gcc", MINGW_CC):
-            raise BuildError(f"the Windows DLL is built with {MINGW_CC} (cc='gcc'), not {cc!r}", field="cc")
-        return MINGW_CC
-    raise BuildError(f"unknown target {target!r}; expected 'linux' or 'windows'", field="target")
+    if target in MINGW:
+        mingw = MINGW[target][0]
+        if cc not in ("gcc", mingw):
+            raise BuildError(f"the Windows DLL is built with {mingw} (cc='gcc'), not {cc!r}", field="cc")
+        return mingw
+    raise BuildError(f"unknown target {target!r}; expected 'linux', 'windows' or 'windows32'", field="target")
 
 
 def flags(target: str, *, sanitize: bool = False) -> list[str]:
     """Compile-and-link flags (without include paths and sources)."""
-    if target == "windows":
+    if target in MINGW:
         if sanitize:
             raise BuildError("sanitizers are only supported for the linux target", field="sanitize")
-        return [*WARNINGS, *OPTIMIZE, *WINDOWS_SHARED]
+        return [*WARNINGS, *OPTIMIZE, *WINDOWS_SHARED, *(WINDOWS32_FLOAT if target == "windows32" else ())]
     return [*WARNINGS, *(("-O1",) if sanitize else OPTIMIZE), *LINUX_SHARED, *(SANITIZE if sanitize else ())]
 
 
@@ -117,8 +131,9 @@ def build(src_dir: Path, *, target: str = "linux", cc: str = "gcc", sanitize: bo
           lab_include: Path | None = None, cache_dir: Path | None = None) -> Path:
     """Compile every ``.c`` file of ``src_dir`` into a shared library and return its (cached) path.
 
-    :param target: ``"linux"`` (``libstatechart.so``) or ``"windows"`` (``libstatechart.dll`` by mingw,
-        its export table checked for :data:`REQUIRED_EXPORTS`).
+    :param target: ``"linux"`` (``libstatechart.so``), ``"windows"`` (64-bit ``libstatechart.dll`` by
+        mingw) or ``"windows32"`` (32-bit, i686 mingw); a DLL's export table is checked for
+        :data:`REQUIRED_EXPORTS` under their undecorated names.
     :param cc: ``"gcc"`` or ``"clang"`` (linux); the Windows build always uses mingw gcc.
     :param sanitize: add AddressSanitizer and UBSan (linux only; load with the sanitizer runtime preloaded).
     :param lab_include: build against the lab's own ``irobot*.h`` in this folder instead of ``src_dir/lab``.
@@ -152,8 +167,8 @@ def build(src_dir: Path, *, target: str = "linux", cc: str = "gcc", sanitize: bo
 
 def exported_symbols(library: Path, *, target: str) -> set[str]:
     """Names in the export table of a DLL (``objdump -p``) or the dynamic symbols of a ``.so``."""
-    if target == "windows":
-        dump = subprocess.run([require_tool(MINGW_OBJDUMP), "-p", str(library)], capture_output=True,
+    if target in MINGW:
+        dump = subprocess.run([require_tool(MINGW[target][1]), "-p", str(library)], capture_output=True,
                               text=True, check=False).stdout
         table = dump.split("[Ordinal/Name Pointer] Table", 1)
         if len(table) < 2:
@@ -173,14 +188,18 @@ def check_exports(library: Path, *, target: str, required: tuple[str, ...] = REQ
 
 
 def render_makefile() -> str:
-    """A Makefile with the same flags as :func:`build` (targets ``linux``, ``windows``, ``clean``)."""
+    """A Makefile with the same flags as :func:`build` (targets ``linux``, ``windows``, ``windows32``,
+    ``clean``)."""
     def join(items: tuple[str, ...]) -> str:
         return " ".join(items)
 
+    dll32 = FOLDER_NAMES["windows32"]
     return f"""# Generated by generator/build.py: build the controller without Python.
-# make linux | make windows | make clean    (LAB_INCLUDE=/path/to/lab/headers to use the lab's own)
+# make linux | make windows | make windows32 | make clean
+# (LAB_INCLUDE=/path/to/lab/headers to use the lab's own)
 CC = gcc
 MINGW_CC = {MINGW_CC}
+MINGW32_CC = {MINGW32_CC}
 LAB_INCLUDE = lab
 CFLAGS = {join(WARNINGS)} {join(OPTIMIZE)}
 SOURCES = $(wildcard *.c)
@@ -188,6 +207,7 @@ HEADERS = $(wildcard *.h) $(wildcard $(LAB_INCLUDE)/*.h)
 
 linux: {LIBRARY_NAMES["linux"]}
 windows: {LIBRARY_NAMES["windows"]}
+windows32: {dll32}
 
 {LIBRARY_NAMES["linux"]}: $(SOURCES) $(HEADERS)
 \t$(CC) $(CFLAGS) {join(LINUX_SHARED)} -I. -I$(LAB_INCLUDE) -o $@ $(SOURCES) -lm
@@ -195,10 +215,13 @@ windows: {LIBRARY_NAMES["windows"]}
 {LIBRARY_NAMES["windows"]}: $(SOURCES) $(HEADERS)
 \t$(MINGW_CC) $(CFLAGS) {join(WINDOWS_SHARED)} -I. -I$(LAB_INCLUDE) -o $@ $(SOURCES)
 
-clean:
-\trm -f {LIBRARY_NAMES["linux"]} {LIBRARY_NAMES["windows"]}
+{dll32}: $(SOURCES) $(HEADERS)
+\t$(MINGW32_CC) $(CFLAGS) {join(WINDOWS_SHARED)} {join(WINDOWS32_FLOAT)} -I. -I$(LAB_INCLUDE) -o $@ $(SOURCES)
 
-.PHONY: linux windows clean
+clean:
+\trm -f {LIBRARY_NAMES["linux"]} {LIBRARY_NAMES["windows"]} {dll32}
+
+.PHONY: linux windows windows32 clean
 """
 
 

@@ -19,6 +19,7 @@ LAB_HEADERS = ("irobotNavigationStatechart.h", "irobotSensorTypes.h", "irobotTyp
 class Target(StrEnum):
     linux = "linux"
     windows = "windows"
+    windows32 = "windows32"
 
 
 class Compiler(StrEnum):
@@ -74,22 +75,23 @@ def generate_command(
 
 def build_command(
     folder: Annotated[Path, typer.Argument(help="Folder written by 'hillclimb generate'.")],
-    target: Annotated[Target, typer.Option("--target", help="linux .so / windows DLL.")] = Target.linux,
+    target: Annotated[Target, typer.Option(
+        "--target", help="linux .so / windows DLL / windows32 (32-bit DLL).")] = Target.linux,
     cc: Annotated[Compiler, typer.Option("--cc", help="Compiler for the linux target.")] = Compiler.gcc,
     lab_headers: LabHeaders = None,
 ) -> None:
     """Compile a generated controller with -std=c99 -Wall -Wextra -Werror -pedantic; check its exports."""
-    from generator.build import LIBRARY_NAMES, build, exported_symbols
+    from generator.build import FOLDER_NAMES, MINGW, build, exported_symbols
 
     if not folder.is_dir():
         raise BuildError("expected a folder written by 'hillclimb generate'", file=folder, field="DIR")
-    if target is Target.windows and cc is Compiler.clang:
-        raise BuildError("the Windows DLL is built with x86_64-w64-mingw32-gcc; drop --cc clang",
+    if target is not Target.linux and cc is Compiler.clang:
+        raise BuildError(f"the Windows DLL is built with {MINGW[target.value][0]}; drop --cc clang",
                          field="--cc")
     if lab_headers is not None:
         check_lab_headers(lab_headers)
     library = build(folder, target=target.value, cc=cc.value, lab_include=lab_headers)
-    copy = folder / LIBRARY_NAMES[target.value]
+    copy = folder / FOLDER_NAMES[target.value]
     shutil.copyfile(library, copy)
     exports = sorted(exported_symbols(copy, target=target.value))
     typer.echo(f"built {copy} ({copy.stat().st_size} bytes, {len(exports)} exported functions)")

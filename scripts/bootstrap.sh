@@ -18,8 +18,10 @@ if ! "$PYTHON" -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else 1)
 fi
 
 # Debian packages: graphviz (diagrams), clang (second compiler, libFuzzer), mingw-w64 (Windows DLL),
-# binutils for the DLL export check, libclang-rt for sanitizers.
-DEB_PACKAGES=(graphviz clang libclang-rt-dev gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 make)
+# binutils for the DLL export check, libclang-rt for sanitizers, the i686 mingw for the 32-bit DLL, Wine to
+# run the DLLs (wine64; wine32:i386 for the 32-bit one, which needs i386 multiarch: installed below).
+DEB_PACKAGES=(graphviz clang libclang-rt-dev gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 make
+              gcc-mingw-w64-i686 binutils-mingw-w64-i686 wine64 wine)
 missing_tools() {
     local out=()
     command -v dot >/dev/null 2>&1 || out+=(graphviz)
@@ -31,6 +33,9 @@ missing_tools() {
     fi
     command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || out+=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64)
     command -v make >/dev/null 2>&1 || out+=(make)
+    command -v i686-w64-mingw32-gcc >/dev/null 2>&1 || out+=(gcc-mingw-w64-i686 binutils-mingw-w64-i686)
+    # Debian keeps the 64-bit loader off PATH (/usr/lib/wine/wine64); `wine` is the front end
+    { [ -x /usr/lib/wine/wine64 ] || command -v wine64 >/dev/null 2>&1; } || out+=(wine64 wine)
     printf '%s\n' "${out[@]:-}"
 }
 need="$(missing_tools | xargs)"
@@ -44,6 +49,22 @@ if [ -n "$need" ]; then
     else
         say "warning: missing tools ($need); install them with: sudo apt-get install ${DEB_PACKAGES[*]}"
         say "         (diagram rendering, clang and Windows DLL builds are unavailable until then)"
+    fi
+fi
+
+# 32-bit Wine (runs the 32-bit DLL's test) is an i386 package: enable multiarch first. Optional: where it
+# cannot be installed, that test skips and says why.
+if [ ! -x /usr/lib/wine/wine ] && command -v dpkg >/dev/null 2>&1 && [ "$(dpkg --print-architecture)" = amd64 ]; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        say "installing Debian package wine32:i386 (i386 multiarch)"
+        export DEBIAN_FRONTEND=noninteractive
+        dpkg --print-foreign-architectures | grep -qx i386 || dpkg --add-architecture i386
+        if ! { apt-get update -qq >/dev/null && apt-get install -y -qq wine32:i386 >/dev/null; }; then
+            say "warning: wine32:i386 could not be installed; the 32-bit DLL is built but not run under Wine"
+        fi
+    else
+        say "warning: no 32-bit Wine; install it with: sudo dpkg --add-architecture i386 &&"
+        say "         sudo apt-get update && sudo apt-get install wine32:i386"
     fi
 fi
 

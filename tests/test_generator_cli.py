@@ -34,7 +34,8 @@ def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, 
 
 @pytest.mark.parametrize(("target", "cc", "name"), [("linux", "gcc", "libstatechart.so"),
                                                     ("linux", "clang", "libstatechart.so"),
-                                                    ("windows", "gcc", "libstatechart.dll")])
+                                                    ("windows", "gcc", "libstatechart.dll"),
+                                                    ("windows32", "gcc", "libstatechart32.dll")])
 def test_build_command_writes_library_with_exports(tmp_path: Path, cache: Path,
                                                    capsys: pytest.CaptureFixture[str],
                                                    target: str, cc: str, name: str) -> None:
@@ -61,6 +62,7 @@ def test_generate_then_build_the_thesis_controller(tmp_path: Path, cache: Path,
 @pytest.mark.parametrize(("argv", "message"), [
     (["build", "/no/such/folder"], "DIR: expected a folder"),
     (["build", ".", "--target", "windows", "--cc", "clang"], "--cc: the Windows DLL is built with"),
+    (["build", ".", "--target", "windows32", "--cc", "clang"], "--cc: the Windows DLL is built with i686"),
     (["generate", "/no/such/chart.yaml", "-o", "x"], "CHART: no such chart file"),
     (["generate", str(CHART), "-o", "x", "--param", "DRIVE_SPEED"], "--param: expected NAME=VALUE"),
     (["generate", str(CHART), "-o", "x", "--lab-headers", str(FIXTURE_CORE)], "missing lab header(s)"),
