@@ -4,6 +4,7 @@ local process pool or a Dask cluster through one ``concurrent.futures`` code pat
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import multiprocessing
 import os
@@ -133,10 +134,13 @@ def run_sweep(
     scheduler: str | None = None,
     dask_local: bool = False,
     progress: bool = True,
+    pool: Executor | None = None,
 ) -> SweepSummary:
     """Run every run of ``spec`` not yet in ``db``, storing each task's rows as it finishes.
 
     :param progress: show a rich progress bar (runs done, rate, time left) on stderr.
+    :param pool: an executor from :func:`open_executor` to run on (``hillclimb tune`` keeps one open
+        for all its trials); default: open one from ``workers``/``scheduler``/``dask_local``.
     """
     t0 = time.perf_counter()
     with ResultStore(db) as store:
@@ -151,10 +155,11 @@ def run_sweep(
         ran = 0
         if tasks:
             with (
-                open_executor(workers=workers, scheduler=scheduler, dask_local=dask_local) as pool,
+                contextlib.nullcontext(pool) if pool is not None
+                else open_executor(workers=workers, scheduler=scheduler, dask_local=dask_local) as running,
                 _progress_bar(progress, total=total, completed=skipped, name=spec.name) as advance,
             ):
-                futures: dict[Future[Any], MissionTask] = {pool.submit(run_task, t): t for t in tasks}
+                futures: dict[Future[Any], MissionTask] = {running.submit(run_task, t): t for t in tasks}
                 for fut in as_completed(futures):
                     ran += store.add_runs(fut.result())
                     advance(len(futures[fut].seeds))
