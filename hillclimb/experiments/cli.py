@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Annotated
 
@@ -59,6 +60,49 @@ def register(app: typer.Typer) -> None:
             f"{loaded.name}: {summary.total} runs, {summary.skipped} already done, {summary.ran} run now "
             f"in {summary.wall_time:.1f} s -> {output}"
         )
+
+    @app.command()
+    def tune(
+        spec: Annotated[
+            str, typer.Argument(help="Tune spec YAML file, or a built-in one (tune-thesis-small).")
+        ],
+        output: Annotated[Path, typer.Option("-o", "--output", help="SQLite results database.")] = Path(
+            "results.db"
+        ),
+        workers: Annotated[
+            int | None, typer.Option("--workers", help="Worker processes (default: all cores).")
+        ] = None,
+        scheduler: Annotated[
+            str | None, typer.Option("--scheduler", help="Dask scheduler tcp://HOST:PORT.")
+        ] = None,
+        dask_local: Annotated[bool, typer.Option("--dask-local", help="Run on a Dask LocalCluster.")] = False,
+        trials: Annotated[int | None, typer.Option("--trials", min=1, help="Override the trials.")] = None,
+        quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress bar.")] = False,
+    ) -> None:
+        """Search a chart's declared parameters (Optuna TPE) on training worlds, then compare the best
+        setting with the default on separate validation worlds; resumes a stopped tune."""
+        from dataclasses import replace
+
+        from hillclimb.experiments.tune import load_tune_spec, run_tune
+
+        if scheduler is not None and dask_local:
+            raise ExperimentError("give either --scheduler or --dask-local", field="--scheduler")
+        loaded = load_tune_spec(spec)
+        if trials is not None:
+            loaded = replace(loaded, trials=trials)
+        result = run_tune(loaded, db=output, workers=workers, scheduler=scheduler, dask_local=dask_local,
+                          progress=not quiet)
+        for row in result.trials:
+            median = "—" if row.get("median_success") is None else f"{row['median_success']:.0f} s"
+            typer.echo(f"trial {row['number']:3d}  {row['value']:8.4f}  failures {row.get('failures')}/"
+                       f"{row.get('n')}  median {median}  {json.dumps(row['params'], sort_keys=True)}")
+        typer.echo(f"best: {result.best.key or 'default'}")
+        for which, m in result.validation.items():
+            median = "> cap" if m.mission.median is None else f"{m.mission.median:.0f} s"
+            p = "" if m.logrank_p is None else f", log-rank p {m.logrank_p:.3g}"
+            typer.echo(f"validation {which:7s}: {m.successes}/{m.n} success {m.success_rate:.0%} "
+                       f"[{m.success_low:.0%}–{m.success_high:.0%}], mission median {median}{p}")
+        typer.echo(f"study {result.study_name} -> {output}")
 
     results = typer.Typer(help="Work with a results database.", no_args_is_help=True)
     app.add_typer(results, name="results")

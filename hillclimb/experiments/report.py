@@ -292,9 +292,13 @@ def write_report(db: str | Path, out: str | Path, *, trajectories: bool = True) 
     """Write ``report.md`` (with PNGs beside it) and a self-contained ``report.html`` into ``out``."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    blocks: list[Block] = []
+    from hillclimb.experiments.tune_report import study_blocks
+
+    blocks, tuned = study_blocks(db, out)  # `hillclimb tune` studies; their training specs are in them
     with ResultStore(db, readonly=True) as store:
-        for i, (spec_hash, _name, spec_json) in enumerate(store.specs()):
+        for i, (spec_hash, name, spec_json) in enumerate(store.specs()):
+            if name in tuned:
+                continue
             spec = spec_from_json(spec_json)
             keys, worlds = {s.key for s in spec.settings}, {w.label for w in spec.worlds}
             runs = [r for r in store.runs(spec_hash) if r["setting_key"] in keys and r["world"] in worlds]

@@ -1,0 +1,356 @@
+"""``hillclimb tune SPEC.yaml``: search a chart's declared parameters within their declared ranges for
+the setting with the highest success rate, then the shortest median mission, over training worlds and
+seeds; re-evaluate the best on separate validation worlds beside the default (issue 11 item 2; the
+thesis's future work, chapter 6.2, asks for experiments on more parameters and their combinations).
+
+Each trial is a sweep of one setting through :func:`hillclimb.experiments.executor.run_sweep` (local pool
+or Dask, runs stored in the results database, so an interrupted tune loses at most the runs in flight).
+The search is Optuna's TPE sampler; its study lives in the same SQLite file (Optuna's own tables beside
+``runs`` and ``specs``). Determinism: the sampler of trial ``k`` is ``TPESampler(seed=seed + k)`` and sees
+the ``k`` completed trials before it, so the same spec gives the same trials whether the tune ran in one
+go or was killed and restarted (a trial killed mid-way is marked failed and asked again).
+
+Objective (minimised): ``failures + median successful mission time / cap`` over the training runs —
+``failures`` is an integer and the time term is below 1, so fewer failures always win and the median
+mission time breaks ties; a setting without any success scores ``failures + 1``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import statistics
+import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+from ruamel.yaml import YAML
+from ruamel.yaml.error import YAMLError
+
+from hillclimb.errors import ExperimentError
+from hillclimb.experiments.spec import SCHEMA, ExperimentSpec, Setting, _build, _line_of, make_setting
+from hillclimb.experiments.statistics import RunRecord, SettingSummary, summarise
+from hillclimb.experiments.store import ResultStore
+
+TUNES_DIR = Path(__file__).resolve().parent / "tunes"
+#: key of the study's user attribute that marks it as a ``hillclimb tune`` study (and holds its spec)
+STUDY_ATTR = "hillclimb_tune"
+
+_SAMPLE = {"type": "object", "additionalProperties": False, "required": ["worlds"],
+           "properties": {"worlds": SCHEMA["properties"]["worlds"], "seeds": SCHEMA["properties"]["seeds"]}}
+_RANGE = {"type": "array", "minItems": 2, "maxItems": 2, "items": {"type": "number"}}
+#: JSON schema of a tune spec: the run conditions of an experiment spec, the parameters to search,
+#: the trials, and separate training and validation samples
+TUNE_SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["controller", "parameters", "trials", "training", "validation"],
+    "properties": {
+        "name": {"type": "string"},
+        "description": {"type": "string"},
+        "controller": SCHEMA["properties"]["controller"],
+        "parameters": {"type": "object", "minProperties": 1,
+                       "propertyNames": {"pattern": "^[A-Z][A-Z0-9_]*$"},
+                       "additionalProperties": {"oneOf": [_RANGE, {"const": "declared"}]}},
+        "trials": {"type": "integer", "minimum": 1},
+        "sampler": {"type": "object", "additionalProperties": False,
+                    "properties": {"seed": {"type": "integer", "minimum": 0},
+                                   "startup_trials": {"type": "integer", "minimum": 1}}},
+        "training": _SAMPLE,
+        "validation": _SAMPLE,
+        **{k: SCHEMA["properties"][k] for k in ("faults", "start_jitter", "max_time", "batch")},
+    },
+}
+
+
+@dataclass(frozen=True)
+class Dimension:
+    """One searched parameter: its declared type and the closed range searched (within the declared)."""
+
+    name: str
+    type: str
+    low: float
+    high: float
+    default: Any
+
+    def distribution(self) -> Any:
+        import optuna
+
+        if self.type == "int":
+            return optuna.distributions.IntDistribution(int(self.low), int(self.high))
+        return optuna.distributions.FloatDistribution(float(self.low), float(self.high))
+
+
+@dataclass(frozen=True)
+class TuneSpec:
+    """A validated tune spec; ``training``/``validation`` are experiment specs of the same run conditions
+    (one conditions hash) on disjoint worlds, their settings filled in as the tune goes."""
+
+    name: str
+    description: str
+    space: tuple[Dimension, ...]
+    trials: int
+    seed: int
+    startup_trials: int
+    training: ExperimentSpec
+    validation: ExperimentSpec
+
+    @property
+    def default(self) -> Setting:
+        """The searched parameters at the values the chart declares."""
+        return make_setting({d.name: d.default for d in self.space})
+
+    @property
+    def study_name(self) -> str:
+        """Name plus a hash of everything that decides the trials, so a changed spec is a new study."""
+        ident = {"conditions": self.training.hash, "space": [list(map(str, (d.name, d.type, d.low, d.high)))
+                                                             for d in self.space],
+                 "seed": self.seed, "startup": self.startup_trials,
+                 "worlds": [w.label for w in self.training.worlds], "seeds": list(self.training.seeds)}
+        digest = hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()[:10]
+        return f"{self.name}-{digest}"
+
+
+def builtin_tunes() -> list[str]:
+    return sorted(p.stem for p in TUNES_DIR.glob("*.yaml"))
+
+
+def load_tune_spec(name_or_path: str | Path) -> TuneSpec:
+    """Load and validate a tune spec file, or a built-in one by name (``tune-thesis-small``).
+
+    :raises ExperimentError: naming file, line and field of the first problem.
+    """
+    path = Path(name_or_path)
+    if not path.is_file():
+        path = TUNES_DIR / f"{name_or_path}.yaml"
+        if not path.is_file():
+            raise ExperimentError(f"no such tune spec file or built-in tune spec (built-in: "
+                                  f"{', '.join(builtin_tunes())})", file=str(name_or_path))
+    try:
+        marks = YAML(typ="rt").load(path.read_text())
+    except YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise ExperimentError(f"not valid YAML: {getattr(exc, 'problem', exc)}", file=path,
+                              line=mark.line + 1 if mark else None) from None
+    except OSError as exc:
+        raise ExperimentError(f"cannot read: {exc.strerror}", file=path) from None
+    if not isinstance(marks, dict):
+        raise ExperimentError("expected a mapping at the top level", file=path, line=1)
+    errors = sorted(jsonschema.Draft202012Validator(TUNE_SCHEMA).iter_errors(marks),
+                    key=lambda e: list(e.absolute_path))
+    if errors:
+        err = errors[0]
+        where = list(err.absolute_path)
+        message = err.message if err.validator != "oneOf" else f"{err.instance!r} is not a valid entry"
+        raise ExperimentError(message, file=path, line=_line_of(marks, where) or 1,
+                              field=".".join(map(str, where)) or "(top level)")
+    data: dict[str, Any] = json.loads(json.dumps(marks))
+    name = str(data.get("name", path.stem))
+    keys = ("controller", "faults", "start_jitter", "max_time", "batch")
+    common: dict[str, Any] = {k: data[k] for k in keys if k in data}
+    samples = {}
+    for part in ("training", "validation"):
+        sample = dict(data[part])
+        samples[part] = _build({**common, "name": f"{name}-{part}", **sample}, marks[part], path)
+    training, validation = samples["training"], samples["validation"]
+    shared = sorted({w.label for w in training.worlds} & {w.label for w in validation.worlds})
+    if shared:
+        raise ExperimentError(f"validation worlds must be separate from the training worlds; both have "
+                              f"{', '.join(shared[:5])}", file=path, line=_line_of(marks, ["validation"]),
+                              field="validation.worlds")
+    space = _space(training, data["parameters"], marks, path)
+    default = make_setting({d.name: d.default for d in space})
+    sampler = data.get("sampler", {})
+    return TuneSpec(
+        name=name, description=str(data.get("description", "")), space=space, trials=int(data["trials"]),
+        seed=int(sampler.get("seed", 0)), startup_trials=int(sampler.get("startup_trials", 5)),
+        training=replace(training, settings=(default,), baseline=default),
+        validation=replace(validation, settings=(default,), baseline=default),
+    )
+
+
+def _space(spec: ExperimentSpec, wanted: dict[str, Any], marks: Any, path: Path) -> tuple[Dimension, ...]:
+    """The searched dimensions, checked against the chart's declarations."""
+    if spec.controller == "bounce":
+        raise ExperimentError("the bounce controller has no chart parameters to tune", file=path,
+                              line=_line_of(marks, ["controller", "kind"]), field="controller.kind")
+    from runtime.sismic_controller import DEFAULT_CHART
+    from statecharts.loader import load_chart
+
+    chart = Path(spec.chart) if spec.chart is not None else DEFAULT_CHART
+    declared = {n: d for n, d in load_chart(chart).declarations.items() if d.kind == "parameter"}
+    dims = []
+    for name, given in wanted.items():
+        line, field = _line_of(marks, ["parameters", name]), f"parameters.{name}"
+        decl = declared.get(name)
+        if decl is None:
+            raise ExperimentError(f"{name} is not a parameter of {chart.name} (declared: "
+                                  f"{', '.join(sorted(declared))})", file=path, line=line, field=field)
+        if decl.type not in ("int", "float"):
+            raise ExperimentError(f"{name} is {decl.type}; only int and float parameters are searched",
+                                  file=path, line=line, field=field)
+        if decl.range is None:
+            raise ExperimentError(f"{name} declares no range [lo, hi] in {chart.name}:{decl.line}; the tuner "
+                                  "searches only within declared ranges", file=path, line=line, field=field)
+        lo, hi = (decl.range if given == "declared" else given)
+        if decl.type == "int" and not (float(lo).is_integer() and float(hi).is_integer()):
+            raise ExperimentError(f"{name} is an int parameter; got range [{lo}, {hi}]", file=path, line=line,
+                                  field=field)
+        if not decl.range[0] <= lo < hi <= decl.range[1]:
+            raise ExperimentError(f"range [{lo}, {hi}] of {name} must be non-empty and inside its declared "
+                                  f"range [{decl.range[0]}, {decl.range[1]}] ({chart.name}:{decl.line})",
+                                  file=path, line=line, field=field)
+        dims.append(Dimension(name, decl.type, lo, hi, decl.default))
+    return tuple(dims)
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """A setting's training result: the objective and what it is made of."""
+
+    value: float
+    n: int
+    failures: int
+    median_success: float | None
+
+
+def evaluate(store: ResultStore, spec: ExperimentSpec, setting: Setting) -> Evaluation:
+    """The objective of ``setting`` from its stored runs on ``spec``'s worlds and seeds."""
+    worlds, seeds = {w.label for w in spec.worlds}, set(spec.seeds)
+    runs = [r for r in store.runs(spec.hash) if r["setting_key"] == setting.key and r["world"] in worlds
+            and int(r["seed"]) in seeds]
+    if len(runs) != len(worlds) * len(seeds):
+        raise ExperimentError(f"expected {len(worlds) * len(seeds)} runs of {setting.key}, found {len(runs)}",
+                              file=store.path)
+    times = [float(r["mission_time"]) for r in runs if r["outcome"] == "success"]
+    failures = len(runs) - len(times)
+    median = statistics.median(times) if times else None
+    value = failures + (median / spec.max_time if median is not None else 1.0)
+    return Evaluation(value, len(runs), failures, median)
+
+
+def storage_url(db: str | Path) -> str:
+    return f"sqlite:///{Path(db).resolve()}"
+
+
+def _quiet_optuna() -> None:
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+
+
+@dataclass(frozen=True)
+class TuneResult:
+    study_name: str
+    trials: list[dict[str, Any]]
+    best: Setting
+    validation: dict[str, SettingSummary]  # "default" / "best" -> pooled over the validation worlds
+
+
+def run_tune(tune: TuneSpec, *, db: str | Path, workers: int | None = None, scheduler: str | None = None,
+             dask_local: bool = False, progress: bool = True) -> TuneResult:
+    """Run (or resume) the study to ``tune.trials`` completed trials, then the validation sweep."""
+    import optuna
+
+    from hillclimb.experiments.executor import open_executor, preflight, run_sweep
+
+    _quiet_optuna()
+    with ResultStore(db):
+        pass  # create the results tables before Optuna adds its own to the file
+    storage = optuna.storages.RDBStorage(storage_url(db))
+    study = optuna.create_study(study_name=tune.study_name, storage=storage, direction="minimize",
+                                load_if_exists=True)
+    study.set_user_attr(STUDY_ATTR, {"training": tune.training.name, "validation": tune.validation.name,
+                                     "default": tune.default.as_dict(), "max_time": tune.training.max_time,
+                                     "description": tune.description})
+    # a trial left RUNNING by a killed tune is asked again (same sampler seed, same history)
+    for stale in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
+        study.tell(stale.number, state=optuna.trial.TrialState.FAIL)
+    preflight(replace(tune.training, settings=(tune.default,)))
+    distributions = {d.name: d.distribution() for d in tune.space}
+    with (open_executor(workers=workers, scheduler=scheduler, dask_local=dask_local) as pool,
+          _trial_bar(progress, tune) as advance):
+        settings = [tune.default, *(make_setting(t.params) for t in _complete(study))]
+        while (done := len(_complete(study))) < tune.trials:
+            advance(done)
+            sampler = optuna.samplers.TPESampler(seed=tune.seed + done, n_startup_trials=tune.startup_trials)
+            study = optuna.load_study(study_name=tune.study_name, storage=storage, sampler=sampler)
+            waiting = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.WAITING,))
+            if done == 0 and not waiting and _inside(tune, tune.default):  # the chart's default is trial 0
+                study.enqueue_trial(tune.default.as_dict())
+            trial = study.ask(distributions)
+            setting = make_setting(trial.params)
+            settings = list(dict.fromkeys([*settings, setting]))
+            spec = replace(tune.training, settings=tuple(settings))
+            run_sweep(spec, db=db, progress=False, pool=pool)
+            with ResultStore(db, readonly=True) as store:
+                result = evaluate(store, spec, setting)
+            for key, value in (("failures", result.failures), ("n", result.n),
+                               ("median_success", result.median_success)):
+                trial.set_user_attr(key, value)
+            study.tell(trial, result.value)
+        advance(tune.trials)
+        best = best_setting(study)
+        validation = replace(tune.validation, settings=tuple(dict.fromkeys([tune.default, best])))
+        run_sweep(validation, db=db, progress=False, pool=pool)
+    return TuneResult(tune.study_name, trial_rows(study), best,
+                      validation_summaries(db, validation, tune.default, best))
+
+
+def best_setting(study: Any) -> Setting:
+    """The completed trial with the lowest objective (the earliest of equal ones)."""
+    trial = min(_complete(study), key=lambda t: (t.value, t.number))
+    return make_setting(trial.params)
+
+
+def _complete(study: Any) -> list[Any]:
+    import optuna
+
+    return list(study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,)))
+
+
+def _inside(tune: TuneSpec, setting: Setting) -> bool:
+    values = setting.as_dict()
+    return all(d.low <= values[d.name] <= d.high for d in tune.space)
+
+
+def trial_rows(study: Any) -> list[dict[str, Any]]:
+    """Completed trials in order: number, parameters, objective and its parts."""
+    return [{"number": t.number, "params": dict(t.params), "value": t.value, **t.user_attrs}
+            for t in _complete(study)]
+
+
+def validation_summaries(db: str | Path, spec: ExperimentSpec, default: Setting,
+                         best: Setting) -> dict[str, SettingSummary]:
+    """Default and best pooled over the validation worlds (Wilson interval, log-rank p against default)."""
+    worlds, seeds = {w.label for w in spec.worlds}, set(spec.seeds)
+    with ResultStore(db, readonly=True) as store:
+        runs = store.runs(spec.hash)
+
+    def records(setting: Setting) -> list[RunRecord]:
+        return [RunRecord(r["outcome"], float(r["mission_time"] or 0.0), r["search_time"]) for r in runs
+                if r["setting_key"] == setting.key and r["world"] in worlds and int(r["seed"]) in seeds]
+
+    base = records(default)
+    return {"default": summarise(base, cap=spec.max_time),
+            "best": summarise(records(best), cap=spec.max_time, baseline=None if best == default else base)}
+
+
+@contextmanager
+def _trial_bar(enabled: bool, tune: TuneSpec) -> Iterator[Any]:
+    if not enabled:
+        yield lambda _done: None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    runs = len(tune.training.worlds) * len(tune.training.seeds)
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("trials"),
+                  TimeElapsedColumn(), console=Console(stderr=True)) as bar:
+        task = bar.add_task(f"{tune.name} ({runs} runs per trial)", total=tune.trials)
+        yield lambda done: bar.update(task, completed=done)

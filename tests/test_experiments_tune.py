@@ -1,0 +1,147 @@
+"""``hillclimb tune``: spec checks against the chart's declarations, the same trials from the same seed
+whether the tune runs in one go or is killed and restarted, and the study in ``hillclimb report``."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from hillclimb.errors import ExperimentError
+from hillclimb.experiments.report import write_report
+from hillclimb.experiments.tune import TuneResult, load_tune_spec, run_tune
+
+HILLCLIMB = Path(sys.executable).with_name("hillclimb")
+#: small on purpose: 3 trials of 2 missions of the C controller on NHC1, validated on NHC3
+SPEC = """\
+name: tune-test
+controller: {kind: c}
+parameters:
+  DRIVE_SPEED: [20, 100]
+  N_DIRECTIONS: [8, 36]
+trials: 3
+sampler: {seed: 3, startup_trials: 2}
+training:
+  worlds: [nhc1]
+  seeds: 2
+validation:
+  worlds: [nhc3]
+  seeds: 2
+faults: thesis
+max_time: 900
+batch: 2
+"""
+
+
+def spec_file(folder: Path, text: str = SPEC) -> Path:
+    path = folder / "tune.yaml"
+    path.write_text(text)
+    return path
+
+
+def trials(result: TuneResult) -> list[tuple[int, dict[str, object], float]]:
+    return [(r["number"], r["params"], r["value"]) for r in result.trials]
+
+
+def complete_trials(db: Path) -> int:
+    try:
+        with sqlite3.connect(db, timeout=5) as con:
+            return int(con.execute("SELECT COUNT(*) FROM trials WHERE state = 'COMPLETE'").fetchone()[0])
+    except sqlite3.DatabaseError:  # not created yet
+        return 0
+
+
+@pytest.fixture(scope="module")
+def straight(tmp_path_factory: pytest.TempPathFactory) -> tuple[TuneResult, Path]:
+    """The tune run in one go."""
+    folder = tmp_path_factory.mktemp("tune")
+    db = folder / "straight.db"
+    return run_tune(load_tune_spec(spec_file(folder)), db=db, workers=2, progress=False), db
+
+
+def test_a_tune_searches_within_the_ranges_and_validates_beside_the_default(
+        straight: tuple[TuneResult, Path]) -> None:
+    result, _db = straight
+    assert [n for n, _p, _v in trials(result)] == [0, 1, 2]
+    assert result.trials[0]["params"] == {"DRIVE_SPEED": 40, "N_DIRECTIONS": 18}  # the chart's default
+    for row in result.trials:
+        assert 20 <= row["params"]["DRIVE_SPEED"] <= 100 and 8 <= row["params"]["N_DIRECTIONS"] <= 36
+        # the objective is failures + median successful time / cap
+        median = row["median_success"]
+        assert row["value"] == pytest.approx(row["failures"] + (1.0 if median is None else median / 900.0))
+        assert row["n"] == 2
+    assert len({tuple(sorted(r["params"].items())) for r in result.trials}) > 1
+    best = min(result.trials, key=lambda r: (r["value"], r["number"]))
+    assert result.best.as_dict() == best["params"]
+    assert set(result.validation) == {"default", "best"} and result.validation["default"].n == 2
+
+
+def test_killed_and_restarted_tune_gives_the_same_trials(tmp_path: Path,
+                                                         straight: tuple[TuneResult, Path]) -> None:
+    spec = spec_file(tmp_path)
+    db = tmp_path / "killed.db"
+    cmd = [str(HILLCLIMB), "tune", str(spec), "-o", str(db), "--workers", "2", "-q"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 180
+        while complete_trials(db) < 1 and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert proc.poll() is None, proc.stderr.read().decode() if proc.stderr else ""
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    finally:
+        with contextlib.suppress(ProcessLookupError):  # the pool's workers are in the tune's session
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert 1 <= complete_trials(db) < 3
+    resumed = run_tune(load_tune_spec(spec), db=db, workers=2, progress=False)
+    result, _ = straight
+    assert trials(resumed) == trials(result)
+    assert resumed.best == result.best
+    assert {k: (m.n, m.successes) for k, m in resumed.validation.items()} == \
+        {k: (m.n, m.successes) for k, m in result.validation.items()}
+
+
+def test_report_shows_the_study(tmp_path: Path, straight: tuple[TuneResult, Path]) -> None:
+    _result, db = straight
+    md, html = write_report(db, tmp_path / "report", trajectories=False)
+    text = md.read_text()
+    assert "## Tune tune-test-" in text and "### Optimisation history" in text
+    assert "### Parameter importances" in text and "### Validation: 1 separate worlds × 2 seeds" in text
+    assert (tmp_path / "report" / "t0-history.png").stat().st_size > 1000
+    assert (tmp_path / "report" / "t0-importances.png").stat().st_size > 1000
+    assert "tune-test-training" not in text.split("## tune-test-validation")[-1]  # folded into the study
+    assert "## tune-test-validation" in text and "<h2>Tune tune-test-" in html.read_text()
+
+
+@pytest.mark.parametrize(("change", "message", "field"), [
+    (("DRIVE_SPEED: [20, 100]", "SPEED: [20, 100]"), "SPEED is not a parameter of controller.yaml",
+     "parameters.SPEED"),
+    (("DRIVE_SPEED: [20, 100]", "DRIVE_SPEED: [0, 100]"), r"inside its declared range \[1, 500\]",
+     "parameters.DRIVE_SPEED"),
+    (("N_DIRECTIONS: [8, 36]", "N_DIRECTIONS: [8.5, 36]"), "int parameter", "parameters.N_DIRECTIONS"),
+    (("worlds: [nhc3]", "worlds: [nhc1]"), "separate from the training worlds", "validation.worlds"),
+    (("trials: 3", "trials: 0"), "0 is less than the minimum of 1", "trials"),
+    (("kind: c", "kind: bounce"), "no chart parameters", "controller.kind"),
+])
+def test_bad_tune_specs_name_file_line_and_field(tmp_path: Path, change: tuple[str, str], message: str,
+                                                 field: str) -> None:
+    path = spec_file(tmp_path, SPEC.replace(*change))
+    with pytest.raises(ExperimentError, match=message) as info:
+        load_tune_spec(path)
+    assert info.value.location.field == field and info.value.location.line is not None
+    assert str(info.value.location.file) == str(path)
+
+
+def test_the_builtin_spec_searches_the_thesis_parameters_on_separate_worlds() -> None:
+    tune = load_tune_spec("tune-thesis-small")
+    assert [d.name for d in tune.space] == ["N_DIRECTIONS", "CELL_SIZE", "DRIVE_SPEED"]
+    assert tune.default.as_dict() == {"N_DIRECTIONS": 18, "CELL_SIZE": 350, "DRIVE_SPEED": 40}
+    assert not {w.label for w in tune.training.worlds} & {w.label for w in tune.validation.worlds}
+    assert tune.training.hash == tune.validation.hash  # the same run conditions
