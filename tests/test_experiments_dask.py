@@ -41,6 +41,21 @@ start_jitter: {position_sd: 0.02, heading_sd_deg: 2.0}
 max_time: 60
 batch: 2
 """
+#: a small tune: 2 trials of 2 C-controller missions on NHC1, validated on NHC3
+TUNE = """\
+name: tune-dask
+controller: {kind: c}
+parameters:
+  DRIVE_SPEED: [20, 100]
+  N_DIRECTIONS: [8, 36]
+trials: 2
+sampler: {seed: 5, startup_trials: 1}
+training: {worlds: [nhc1], seeds: 2}
+validation: {worlds: [nhc3], seeds: 2}
+faults: thesis
+max_time: 900
+batch: 1
+"""
 
 
 def _end(procs: list[subprocess.Popen[bytes]]) -> None:
@@ -125,3 +140,21 @@ def executed(scheduler: str) -> dict[str, int]:
 
     with Client(scheduler, timeout="30s") as client:
         return dict(client.run(count))
+
+
+def test_tune_through_a_dask_scheduler_gives_the_local_pools_trials(tmp_path: Path, scheduler: str) -> None:
+    from hillclimb.experiments.tune import load_tune_spec, result_lines, run_tune
+
+    spec = tmp_path / "tune.yaml"
+    spec.write_text(TUNE)
+    before = sum(executed(scheduler).values())
+    done = subprocess.run([str(HILLCLIMB), "tune", str(spec), "-o", str(tmp_path / "dask.db"), "--scheduler",
+                           scheduler, "-q"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    # 2 trials and the validation of (at most) 2 settings, one seed per task: 4 + 4 tasks at most
+    assert sum(executed(scheduler).values()) - before >= 6
+    local = run_tune(load_tune_spec(spec), db=tmp_path / "pool.db", workers=1, progress=False)
+    lines = [line for line in done.stdout.splitlines() if line.startswith(("trial", "best", "validation"))]
+    assert lines == result_lines(local) and len(lines) == 2 + 1 + 2
+    assert rows(tmp_path / "dask.db") == rows(tmp_path / "pool.db")
+

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
@@ -83,7 +82,7 @@ def register(app: typer.Typer) -> None:
         setting with the default on separate validation worlds; resumes a stopped tune."""
         from dataclasses import replace
 
-        from hillclimb.experiments.tune import load_tune_spec, run_tune
+        from hillclimb.experiments.tune import load_tune_spec, result_lines, run_tune
 
         if scheduler is not None and dask_local:
             raise ExperimentError("give either --scheduler or --dask-local", field="--scheduler")
@@ -92,16 +91,8 @@ def register(app: typer.Typer) -> None:
             loaded = replace(loaded, trials=trials)
         result = run_tune(loaded, db=output, workers=workers, scheduler=scheduler, dask_local=dask_local,
                           progress=not quiet)
-        for row in result.trials:
-            median = "—" if row.get("median_success") is None else f"{row['median_success']:.0f} s"
-            typer.echo(f"trial {row['number']:3d}  {row['value']:8.4f}  failures {row.get('failures')}/"
-                       f"{row.get('n')}  median {median}  {json.dumps(row['params'], sort_keys=True)}")
-        typer.echo(f"best: {result.best.key or 'default'}")
-        for which, m in result.validation.items():
-            median = "> cap" if m.mission.median is None else f"{m.mission.median:.0f} s"
-            p = "" if m.logrank_p is None else f", log-rank p {m.logrank_p:.3g}"
-            typer.echo(f"validation {which:7s}: {m.successes}/{m.n} success {m.success_rate:.0%} "
-                       f"[{m.success_low:.0%}–{m.success_high:.0%}], mission median {median}{p}")
+        for line in result_lines(result):
+            typer.echo(line)
         typer.echo(f"study {result.study_name} -> {output}")
 
     results = typer.Typer(help="Work with a results database.", no_args_is_help=True)

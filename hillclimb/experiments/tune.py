@@ -302,6 +302,22 @@ def run_tune(tune: TuneSpec, *, db: str | Path, workers: int | None = None, sche
                       validation_summaries(db, validation, tune.default, best))
 
 
+def result_lines(result: TuneResult) -> list[str]:
+    """The trials, the best setting and the validation comparison as ``hillclimb tune`` prints them."""
+    out = []
+    for row in result.trials:
+        median = "—" if row.get("median_success") is None else f"{row['median_success']:.0f} s"
+        out.append(f"trial {row['number']:3d}  {row['value']:8.4f}  failures {row.get('failures')}/"
+                   f"{row.get('n')}  median {median}  {json.dumps(row['params'], sort_keys=True)}")
+    out.append(f"best: {result.best.key or 'default'}")
+    for which, m in result.validation.items():
+        median = "> cap" if m.mission.median is None else f"{m.mission.median:.0f} s"
+        p = "" if m.logrank_p is None else f", log-rank p {m.logrank_p:.3g}"
+        out.append(f"validation {which:7s}: {m.successes}/{m.n} success {m.success_rate:.0%} "
+                   f"[{m.success_low:.0%}–{m.success_high:.0%}] (Wilson 95 %), mission median {median}{p}")
+    return out
+
+
 def best_setting(study: Any) -> Setting:
     """The completed trial with the lowest objective (the earliest of equal ones)."""
     trial = min(_complete(study), key=lambda t: (t.value, t.number))
