@@ -26,9 +26,15 @@ from hillclimb.experiments.tune import (
 
 def has_studies(db: str | Path) -> bool:
     """Whether the file holds Optuna's tables (checked without creating them in a plain results file)."""
-    with sqlite3.connect(f"file:{Path(db).resolve()}?mode=ro", uri=True) as con:
-        return con.execute("SELECT 1 FROM sqlite_master WHERE type='table' AND name='studies'").fetchone() \
-            is not None
+    if not Path(db).is_file():
+        return False  # the results store reports the missing file
+    try:
+        with sqlite3.connect(f"file:{Path(db).resolve()}?mode=ro", uri=True) as con:
+            query = "SELECT 1 FROM sqlite_master WHERE type='table' AND name='studies'"
+            found = con.execute(query).fetchone()
+    except sqlite3.DatabaseError:
+        return False  # not SQLite: the results store says so
+    return found is not None
 
 
 def study_blocks(db: str | Path, out: Path) -> tuple[list[Block], set[str]]:
