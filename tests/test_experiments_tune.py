@@ -50,12 +50,13 @@ def trials(result: TuneResult) -> list[tuple[int, dict[str, object], float]]:
     return [(r["number"], r["params"], r["value"]) for r in result.trials]
 
 
-def complete_trials(db: Path) -> int:
+def trial_states(db: Path) -> list[str]:
+    """Optuna's trial states in the file, in trial order."""
     try:
         with sqlite3.connect(db, timeout=5) as con:
-            return int(con.execute("SELECT COUNT(*) FROM trials WHERE state = 'COMPLETE'").fetchone()[0])
+            return [r[0] for r in con.execute("SELECT state FROM trials ORDER BY number")]
     except sqlite3.DatabaseError:  # not created yet
-        return 0
+        return []
 
 
 @pytest.fixture(scope="module")
@@ -91,7 +92,9 @@ def test_killed_and_restarted_tune_gives_the_same_trials(tmp_path: Path,
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
         deadline = time.monotonic() + 180
-        while complete_trials(db) < 1 and proc.poll() is None and time.monotonic() < deadline:
+        # kill it in the middle of a trial's sweep, after one trial completed
+        while trial_states(db)[:2] != ["COMPLETE", "RUNNING"] and proc.poll() is None \
+                and time.monotonic() < deadline:
             time.sleep(0.05)
         assert proc.poll() is None, proc.stderr.read().decode() if proc.stderr else ""
         os.kill(proc.pid, signal.SIGKILL)
@@ -99,8 +102,10 @@ def test_killed_and_restarted_tune_gives_the_same_trials(tmp_path: Path,
     finally:
         with contextlib.suppress(ProcessLookupError):  # the pool's workers are in the tune's session
             os.killpg(proc.pid, signal.SIGKILL)
-    assert 1 <= complete_trials(db) < 3
+    assert trial_states(db) == ["COMPLETE", "RUNNING"]
     resumed = run_tune(load_tune_spec(spec), db=db, workers=2, progress=False)
+    # the interrupted trial was marked failed and asked again with the same sampler seed
+    assert trial_states(db) == ["COMPLETE", "FAIL", "COMPLETE", "COMPLETE"]
     result, _ = straight
     assert trials(resumed) == trials(result)
     assert resumed.best == result.best

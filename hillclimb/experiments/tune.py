@@ -320,7 +320,7 @@ def result_lines(result: TuneResult) -> list[str]:
 
 def best_setting(study: Any) -> Setting:
     """The completed trial with the lowest objective (the earliest of equal ones)."""
-    trial = min(_complete(study), key=lambda t: (t.value, t.number))
+    trial = min(_complete(study), key=lambda t: (t.value, t.number))  # number grows with k
     return make_setting(trial.params)
 
 
@@ -336,9 +336,10 @@ def _inside(tune: TuneSpec, setting: Setting) -> bool:
 
 
 def trial_rows(study: Any) -> list[dict[str, Any]]:
-    """Completed trials in order: number, parameters, objective and its parts."""
-    return [{"number": t.number, "params": dict(t.params), "value": t.value, **t.user_attrs}
-            for t in _complete(study)]
+    """Completed trials in order: ``number`` k (the k-th completed trial, sampled with seed + k; Optuna's
+    own numbering also counts trials a killed tune left failed), parameters, objective and its parts."""
+    return [{"number": k, "params": dict(t.params), "value": t.value, **t.user_attrs}
+            for k, t in enumerate(_complete(study))]
 
 
 def validation_summaries(db: str | Path, spec: ExperimentSpec, default: Setting,
