@@ -76,15 +76,18 @@ def _blocks(study: Any, attrs: dict[str, Any], specs: dict[str, Any], db: str | 
         [str(r["number"]), json.dumps(r["params"], sort_keys=True), f"{r.get('failures')} / {r.get('n')}",
          "—" if r.get("median_success") is None else f"{r['median_success']:.0f}", f"{r['value']:.4f}"]
         for r in rows]))
+    import optuna
     from optuna.visualization.matplotlib import plot_optimization_history, plot_param_importances
 
     ax = plot_optimization_history(study)
     history = _save(ax.figure, out / f"{tag}-history.png")
     blocks += [("h3", "Optimisation history"), Image(history, "Objective per trial and the best so far")]
     try:
-        ax = plot_param_importances(study)
+        # PED-ANOVA: deterministic (fANOVA's random forest is not); Optuna 5's default evaluator
+        ax = plot_param_importances(study, evaluator=optuna.importance.PedAnovaImportanceEvaluator())
         importances = _save(ax.figure, out / f"{tag}-importances.png")
-        blocks += [("h3", "Parameter importances"), Image(importances, "Optuna parameter importances")]
+        blocks += [("h3", "Parameter importances"),
+                   Image(importances, "Parameter importances for the objective (Optuna, PED-ANOVA)")]
     except (RuntimeError, ValueError) as exc:  # fewer than two distinct completed trials
         plt.close("all")
         blocks.append(("p", f"Parameter importances not available: {exc}"))
