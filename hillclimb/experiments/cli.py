@@ -69,6 +69,41 @@ def register(app: typer.Typer) -> None:
             f"in {summary.wall_time:.1f} s -> {output}"
         )
 
+    @app.command()
+    def tune(
+        spec: Annotated[
+            str, typer.Argument(help="Tune spec YAML file, or a built-in one (tune-thesis-small).")
+        ],
+        output: Annotated[Path, typer.Option("-o", "--output", help="SQLite results database.")] = Path(
+            "results.db"
+        ),
+        workers: Annotated[
+            int | None, typer.Option("--workers", help="Worker processes (default: all cores).")
+        ] = None,
+        scheduler: Annotated[
+            str | None, typer.Option("--scheduler", help="Dask scheduler tcp://HOST:PORT.")
+        ] = None,
+        dask_local: Annotated[bool, typer.Option("--dask-local", help="Run on a Dask LocalCluster.")] = False,
+        trials: Annotated[int | None, typer.Option("--trials", min=1, help="Override the trials.")] = None,
+        quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress bar.")] = False,
+    ) -> None:
+        """Search a chart's declared parameters (Optuna TPE) on training worlds, then compare the best
+        setting with the default on separate validation worlds; resumes a stopped tune."""
+        from dataclasses import replace
+
+        from hillclimb.experiments.tune import load_tune_spec, result_lines, run_tune
+
+        if scheduler is not None and dask_local:
+            raise ExperimentError("give either --scheduler or --dask-local", field="--scheduler")
+        loaded = load_tune_spec(spec)
+        if trials is not None:
+            loaded = replace(loaded, trials=trials)
+        result = run_tune(loaded, db=output, workers=workers, scheduler=scheduler, dask_local=dask_local,
+                          progress=not quiet)
+        for line in result_lines(result):
+            typer.echo(line)
+        typer.echo(f"study {result.study_name} -> {output}")
+
     results = typer.Typer(help="Work with a results database.", no_args_is_help=True)
     app.add_typer(results, name="results")
 
