@@ -78,12 +78,15 @@ class NameScope:
     :ivar states: state name → C state id.
     :ivar events: event name → C event id.
     :ivar navigation: navigation function → (C call prefix taking the arguments, result type, pure).
+    :ivar event_params: ``(event, parameter)`` → (C member of an event record's ``args``, type)
+        (:mod:`generator.c_events`).
     """
 
     names: Mapping[str, tuple[str, CType, bool]]
     states: Mapping[str, str]
     events: Mapping[str, str]
     navigation: Mapping[str, tuple[str, CType, bool]] = field(default_factory=dict)
+    event_params: Mapping[tuple[str, str], tuple[str, CType]] = field(default_factory=dict)
 
 
 def float_literal(value: float) -> str:
@@ -112,6 +115,7 @@ class Translator:
     :param element: e.g. ``transition Drive -> Turn``, for messages.
     :param role: ``guard``, ``action``, ``entry`` or ``exit``.
     :param source_state: C id of the transition's source state (``after``/``idle`` need it).
+    :param trigger: the transition's event (``event.<parameter>`` reads its record).
     :param file: YAML file; :param line: YAML line of the code's first line.
     """
 
@@ -124,9 +128,11 @@ class Translator:
         file: str,
         line: int,
         source_state: str | None = None,
+        trigger: str | None = None,
     ) -> None:
         self.scope, self.element, self.role = scope, element, role
         self.file, self.line, self.source_state = file, line, source_state
+        self.trigger = trigger
 
     def fail(self, node: ast.AST | None, message: str) -> GenerationError:
         line = self.line + (getattr(node, "lineno", 1) - 1 if node is not None else 0)
@@ -181,7 +187,7 @@ class Translator:
         if isinstance(node, ast.Expr) and isinstance(node.value, ast.Call):
             call = node.value
             if isinstance(call.func, ast.Name) and call.func.id == "send":
-                return [indent + self.send(call) + ";"]
+                return self.send(call, indent)
             return [f"{indent}(void){self.expr(call).code};"]
         if isinstance(node, ast.Pass):
             return [f"{indent}/* pass */"]
@@ -202,14 +208,42 @@ class Translator:
         code = value.code if value.type == ttype else f"({C_TYPES[ttype]})({value.code})"
         return f"{lvalue} = {code};"
 
-    def send(self, call: ast.Call) -> str:
+    def send(self, call: ast.Call, indent: str) -> list[str]:
+        """``send('e', p=v)``: an event record, parameters in keyword order (Python evaluates them so)."""
         arg = call.args[0] if len(call.args) == 1 else None
         if (
             not (isinstance(arg, ast.Constant) and isinstance(arg.value, str))
             or arg.value not in self.scope.events
         ):
             raise self.fail(call, "send() needs one event name of the chart")
-        return f"hc_send(c, {self.scope.events[arg.value]})"
+        lines = [
+            f"{indent}{{",
+            f"{indent}    hc_event_t sent;",
+            f"{indent}    memset(&sent, 0, sizeof sent);",
+            f"{indent}    sent.id = {self.scope.events[arg.value]};",
+        ]
+        for keyword in call.keywords:
+            entry = self.scope.event_params.get((arg.value, keyword.arg or ""))
+            if entry is None:
+                raise self.fail(call, f"send({arg.value!r}): parameter {keyword.arg} has no C type")
+            member, ptype = entry
+            value = self.expr(keyword.value)
+            if _RANK[value.type] > _RANK[ptype]:
+                raise self.fail(
+                    call, f"send({arg.value!r}): {keyword.arg} is a {ptype}, the value a {value.type}"
+                )
+            code = value.code if value.type == ptype else f"({C_TYPES[ptype]})({value.code})"
+            lines.append(f"{indent}    sent.args.{member} = {code};")
+        return [*lines, f"{indent}    hc_send(c, &sent);", f"{indent}}}"]
+
+    def _Attribute(self, node: ast.Attribute) -> CExpr:  # noqa: N802
+        """``event.p``: the parameter of the event the running step considers (sismic's ``event``)."""
+        if not (isinstance(node.value, ast.Name) and node.value.id == "event") or self.trigger is None:
+            raise self.fail(node, f"{ast.unparse(node)} cannot be translated to C")
+        entry = self.scope.event_params.get((self.trigger, node.attr))
+        if entry is None:
+            raise self.fail(node, f"event.{node.attr} of {self.trigger!r} has no C type")
+        return CExpr(f"c->current.args.{entry[0]}", entry[1])
 
     # -- expressions -------------------------------------------------------------------------------
     def truth(self, node: ast.expr) -> CExpr:

@@ -16,17 +16,22 @@ and enters in exactly sismic's order (``sismic/interpreter/default.py``):
 **Events** (documented mapping): an event named like a ``bool`` field of the inputs record arrives
 when that field is non-zero in a tick: it is queued (input-record order) before the tick's macro step,
 as sismic's ``queue(name)`` before ``execute_once()``; :func:`tick_events` gives the same list for a
-Python driver. ``send()`` events go to the internal queue, which is served first.
+Python driver. Any event can also be queued by the host with its typed parameters
+(``hc_queue_<event>(c, ...)``, sismic's ``queue(name, **parameters)``; types from
+:mod:`generator.c_events`). ``send()`` events go to the internal queue, which is served first, and to
+the step's outbox / the bound callback (sismic's ``bind()``).
 """
 
 from __future__ import annotations
 
+import ast
 import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from generator.c_events import EventParameter, event_parameters
 from generator.c_expressions import C_TYPES, CType, NameScope, Translator, float_literal
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
 from generator.c_names import c_string, comment, identifier
@@ -39,6 +44,8 @@ from statecharts.to_sismic import to_sismic
 DEFAULT_CONTROL_PERIOD = 0.015
 #: capacity of each event queue (internal, external); an overflow drops the event and sets an error bit.
 EVENT_QUEUE_SIZE = 16
+#: events one macro step can send to the outbox; more set HC_CORE_OUTBOX_FULL (the callback sees all).
+OUTBOX_SIZE = 16
 #: conventional state names of the referee's phases (chart convention 6).
 CLIMB_STATE, DONE_STATE = "Climb", "Done"
 _KINDS = {
@@ -119,14 +126,9 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     taken: set[str] = set()
     enum = {n: identifier(n, taken, prefix="HC_S_") for n in names}
     depth = {n: sc.depth_for(n) for n in names}
-    for s in model.states.values():
-        if s.is_history and s.memory is None:
-            raise GenerationError(
-                f"state {s.name}: a history state needs 'memory: <state>' (sismic 1.6.14 fails "
-                "when it is entered before its parent was ever exited)",
-                file=s.file,
-                line=s.line,
-            )
+    # a history state without 'memory:' entered before its parent was ever exited: sismic 1.6.14 raises
+    # (its memory is [None]); the C core then sets HC_CORE_NO_MEMORY and takes no step, like the other
+    # places where sismic raises. Every other case is sismic's behaviour.
     leaves = _max_leaves(model, model.root)
     if leaves > HC_MAX_ACTIVE:
         raise GenerationError(
@@ -153,8 +155,12 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
 
     scope, variables, parameters = _names(model, enum, event_ids)
     navigation = _navigation(model, {n: e[0] for n, e in scope.names.items()})
+    params, scope = _event_parameters(model, scope)
+    records = _event_records(events, event_ids, params, scope)
 
-    def translator(element: str, role: str, file: str, line: int, source: str | None = None) -> Translator:
+    def translator(
+        element: str, role: str, file: str, line: int, source: str | None = None, trigger: str | None = None
+    ) -> Translator:
         return Translator(
             scope,
             element=element,
@@ -162,6 +168,7 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
             file=file,
             line=line,
             source_state=None if source is None else enum[source],
+            trigger=trigger,
         )
 
     states = []
@@ -216,7 +223,23 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
         stabilize_order=[enum[n] for n in sorted(names, key=lambda n: (-depth[n], n))],
         entry_order=[enum[n] for n in sorted(names, key=lambda n: (depth[n], n))],
         name_order=[enum[n] for n in sorted(names) if not model.states[n].is_history],
-        events=[dict(name=e, id=event_ids[e], string=c_string(e)) for e in events],
+        events=records,
+        event_params=[
+            dict(
+                event=event_ids[p.event],
+                name=p.name,
+                string=c_string(p.name),
+                type=p.type,
+                ctype=C_TYPES[p.type],
+                member=scope.event_params[(p.event, p.name)][0],
+                index=p.index,
+            )
+            for p in params
+        ],
+        sends=_sends(model),
+        outbox_size=OUTBOX_SIZE,
+        has_targets=any(t.target is not None for t in model.transitions),
+        history_without_memory=any(s.is_history and s.memory is None for s in model.states.values()),
         input_events=[dict(field=e, id=event_ids[e]) for e in INPUTS if e in model.events],
         variables=variables,
         parameters=parameters,
@@ -393,8 +416,10 @@ def _transition(
         target=enum[t.target] if t.target else "-1",
         event=event_ids[t.event] if t.event else "HC_NO_EVENT",
         priority=t.priority,
-        guard=translator(what, "guard", t.file, guard_line, t.source).guard(t.guard) if t.guard else None,
-        action=_code(translator(what, "action", t.file, action_line, t.source), t.action),
+        guard=_condition(translator(what, "guard", t.file, guard_line, t.source, t.event).guard(t.guard))
+        if t.guard
+        else None,
+        action=_code(translator(what, "action", t.file, action_line, t.source, t.event), t.action),
         exits=exits,
         enters=enters,
     )
@@ -420,3 +445,102 @@ def _selector(
     return dict(
         state=state.name, enum=enum[state.name], function=f"transitions_{enum[state.name][5:]}", groups=groups
     )
+
+
+def _condition(code: str) -> str:
+    """A guard's C text for ``if (...)``: one pair of outer parentheses less (clang's -Wparentheses-equality
+    rejects ``if ((a == b))`` under -Werror)."""
+    if not (code.startswith("(") and code.endswith(")")):
+        return code
+    depth = 0
+    for i, ch in enumerate(code):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if depth == 0 and i < len(code) - 1:
+            return code  # the first parenthesis closes before the end: not an outer pair
+    return code[1:-1]
+
+
+def _sends(model: ChartModel) -> bool:
+    """Whether any code of the chart calls ``send()`` (else the core has no hc_send: -Werror)."""
+    for _element, _role, code, _line, _file in model.iter_code():
+        if "send" in code and any(
+            isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id == "send"
+            for n in ast.walk(ast.parse(code.strip()))
+        ):
+            return True
+    return False
+
+
+def _event_parameters(model: ChartModel, scope: NameScope) -> tuple[list[EventParameter], NameScope]:
+    """The typed event parameters (:mod:`generator.c_events`) and the scope that can read them."""
+
+    def name_type(name: str) -> CType | None:
+        entry = scope.names.get(name)
+        return entry[1] if entry is not None and entry[2] else None
+
+    def expr_type(node: ast.expr, trigger: str | None, known: dict[tuple[str, str], CType]) -> CType | None:
+        partial = NameScope(
+            names=scope.names,
+            states=scope.states,
+            events=scope.events,
+            navigation=scope.navigation,
+            event_params={k: ("x", t) for k, t in known.items()},
+        )
+        try:
+            return (
+                Translator(partial, element="", role="action", file=model.source, line=1, trigger=trigger)
+                .expr(node)
+                .type
+            )
+        except GenerationError:
+            return None
+
+    params = event_parameters(model, name_type=name_type, expr_type=expr_type)
+    taken: dict[str, set[str]] = {}
+    members: dict[str, str] = {}
+    event_taken: set[str] = set()
+    mapping: dict[tuple[str, str], tuple[str, CType]] = {}
+    for p in params:
+        if p.event not in members:
+            members[p.event] = identifier(p.event, event_taken)
+        field = identifier(p.name, taken.setdefault(p.event, set()))
+        mapping[(p.event, p.name)] = (f"{members[p.event]}.{field}", p.type)
+    return params, NameScope(
+        names=scope.names,
+        states=scope.states,
+        events=scope.events,
+        navigation=scope.navigation,
+        event_params=mapping,
+    )
+
+
+def _event_records(
+    events: list[str], event_ids: Mapping[str, str], params: list[EventParameter], scope: NameScope
+) -> list[dict[str, Any]]:
+    """Per event: its C id, name, queue function and typed parameters (the record's union member)."""
+    taken: set[str] = {"hc_queue_values", "hc_queue_push"}  # the fixed API
+    out = []
+    for e in events:
+        own = [p for p in params if p.event == e]
+        member = scope.event_params[(e, own[0].name)][0].split(".")[0] if own else None
+        out.append(
+            dict(
+                name=e,
+                id=event_ids[e],
+                string=c_string(e),
+                comment=comment(e),
+                function=identifier(e, taken, prefix="hc_queue_"),
+                member=member,
+                params=[
+                    dict(
+                        name=p.name,
+                        field=scope.event_params[(e, p.name)][0].split(".")[1],
+                        ctype=C_TYPES[p.type],
+                        type=p.type,
+                        index=p.index,
+                    )
+                    for p in own
+                ],
+            )
+        )
+    return out

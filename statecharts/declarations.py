@@ -1,9 +1,11 @@
 """Typed preamble declarations (chart convention 2) and ``--param`` overrides.
 
 The preamble holds only annotated assignments of literals, ``NAME: type = literal``, ``type`` one of
-``int``, ``float``, ``bool``. UPPER_CASE names are parameters, lower_case names variables. A trailing
-comment documents unit/source and may give a closed range ``[lo, hi]`` used by the checker and the
-C generator, e.g. ``DRIVE_SPEED: int = 40  # mm/s [1, 500] (thesis 4.3)``.
+``int``, ``float``, ``bool``, or sismic's plain ``name = literal``, whose type is the literal's
+(``x = 0`` is an int, ``limit = 2.5`` a float, ``flag = False`` a bool). UPPER_CASE names are
+parameters, lower_case names variables. A trailing comment documents unit/source and may give a
+closed range ``[lo, hi]`` used by the checker and the C generator, e.g.
+``DRIVE_SPEED: int = 40  # mm/s [1, 500] (thesis 4.3)``.
 """
 
 from __future__ import annotations
@@ -98,8 +100,8 @@ def parse_preamble(
 ) -> dict[str, Declaration]:
     """Parse a preamble into declarations, in order.
 
-    With ``lenient`` (``hillclimb check``/``render`` on any sismic chart), untyped ``name = literal``
-    assignments count as declarations of the literal's type and other statements are skipped (names
+    Untyped ``name = literal`` assignments count as declarations of the literal's type. With
+    ``lenient`` (``hillclimb check``/``render`` on any sismic chart) other statements are skipped (names
     they define are then reported as undeclared by the code checks).
 
     :param text: the preamble code (``None`` or empty: no declarations).
@@ -119,17 +121,19 @@ def parse_preamble(
     decls: dict[str, Declaration] = {}
     for node in tree.body:
         at = line + node.lineno - 1
-        if lenient and not isinstance(node, ast.AnnAssign):
+        if not isinstance(node, ast.AnnAssign):
+            # plain sismic 'name = literal': the literal's type is the declaration's (issue 10)
             converted = _untyped(node)
-            if converted is None:
+            if converted is None and lenient:
                 continue
-            node = converted
+            node = converted or node
         if not (
             isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name) and node.value is not None
         ):
             raise ChartError(
                 "preamble: only declarations 'NAME: int|float|bool = literal' are allowed, found "
-                f"{ast.unparse(node).splitlines()[0]!r}",
+                f"{ast.unparse(node).splitlines()[0]!r} (or sismic's 'name = literal'; C has no lists, "
+                "strings or objects)",
                 file=file,
                 line=at,
             )

@@ -5,10 +5,12 @@ Allowed: int/float/bool literals; arithmetic ``+ - * / // %`` and unary ``- +``;
 allowed); ``and``/``or``/``not``; conditional expressions; in actions, (augmented) assignment to a
 declared variable or an output, ``if``/``elif``/``else`` and ``pass``; calls of ``abs``/``min``/``max``,
 ``math.<fn>`` (:data:`MATH_FUNCTIONS`), navigation functions, and sismic's ``active('State')``,
-``after(s)``/``idle(s)`` (guards) and ``send('event')`` (actions). Everything else is rejected:
+``after(s)``/``idle(s)`` (guards) and ``send('event', name=value, ...)`` (actions); in the guard and
+action of a transition with an event, ``event.<parameter>`` (the parameters of that event, typed by
+:mod:`generator.c_events`). Everything else is rejected:
 comprehensions (their scope differs between Python 3.11 and 3.12 under sismic's ``eval``), lambdas,
 imports, loops, subscripts, strings except the argument of ``active``/``send``, attribute access
-other than ``math.<fn>``.
+other than ``math.<fn>`` and ``event.<parameter>``.
 
 The **Moore check** (thesis 3.1): outputs are assigned only in ``on entry``.
 
@@ -90,11 +92,34 @@ _CONSTRUCTS = {
     "Await": "await",
     "Yield": "yield",
 }
+#: events sismic raises itself to property statecharts (sismic.model.MetaEvent names)
+SISMIC_META_EVENTS = frozenset(
+    {
+        "step started",
+        "step ended",
+        "event consumed",
+        "event sent",
+        "state entered",
+        "state exited",
+        "delayed event sent",
+        "transition processed",
+        "execution started",
+        "execution stopped",
+    }
+)
 _ROLE_TEXT = {"guard": "guard", "action": "action", "entry": "on entry", "exit": "on exit"}
 
 
 def _construct(node: ast.AST) -> str:
     return _CONSTRUCTS.get(type(node).__name__, type(node).__name__)
+
+
+def _base_name(node: ast.Attribute) -> str | None:
+    """``a`` of ``a.b.c``, when it is a name."""
+    base: ast.expr = node
+    while isinstance(base, ast.Attribute):
+        base = base.value
+    return base.id if isinstance(base, ast.Name) else None
 
 
 def signature_arity(signature: object) -> int | None:
@@ -125,12 +150,17 @@ class CodeUse:
     assigned: set[str] = field(default_factory=set)
     called: set[str] = field(default_factory=set)
     sent: set[str] = field(default_factory=set)
+    #: ``(event, parameter)`` of every ``event.<parameter>`` read
+    event_params: set[tuple[str, str]] = field(default_factory=set)
     uses_math: bool = False
 
 
 class _Checker:
-    def __init__(self, *, role: Role, element: str, file: str | None, line: int, scope: CodeScope) -> None:
+    def __init__(
+        self, *, role: Role, element: str, file: str | None, line: int, scope: CodeScope, trigger: str | None
+    ) -> None:
         self.role, self.scope, self.file, self.line = role, scope, file, line
+        self.trigger = trigger
         self.element = f"{element} ({_ROLE_TEXT[role]})"
         self.use = CodeUse()
 
@@ -271,13 +301,52 @@ class _Checker:
                 self.expr(part)
         elif isinstance(node, ast.Call):
             self.call(node)
+        elif (
+            isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "event"
+        ):
+            self.event_parameter(node)
+        elif isinstance(node, ast.Attribute) and _base_name(node) == "event":
+            self.report(
+                node,
+                "subset",
+                f"reads {ast.unparse(node)}: the meta-events a sismic property statechart receives "
+                "(event.event, event.state) are Python objects of another interpreter; C events carry "
+                "int, float or bool parameters only",
+            )
         else:
             self.forbid(node)
 
+    def event_parameter(self, node: ast.Attribute) -> None:
+        """``event.<parameter>``: sismic's current event, defined in a transition triggered by one."""
+        if self.role not in ("guard", "action") or self.trigger is None:
+            self.report(
+                node,
+                "subset",
+                f"event.{node.attr} is only defined in the guard or action of a transition with an "
+                "event (sismic's 'event' is None elsewhere)",
+            )
+        elif self.trigger in SISMIC_META_EVENTS:
+            self.report(
+                node,
+                "subset",
+                f"event.{node.attr} of sismic's meta-event {self.trigger!r} (a property statechart "
+                "watching another interpreter) is a Python object; C events carry int, float or bool "
+                "parameters only",
+            )
+        elif node.attr == "name" or node.attr.startswith("_"):
+            self.report(
+                node,
+                "subset",
+                f"event.{node.attr} is not a parameter: C events are enum values, their name is not data",
+            )
+        else:
+            self.use.event_params.add((self.trigger, node.attr))
+
     def call(self, node: ast.Call) -> None:
         func = node.func
-        if node.keywords or any(isinstance(a, ast.Starred) for a in node.args):
-            self.report(node, "subset", "calls take positional arguments only")
+        is_send = isinstance(func, ast.Name) and func.id == "send"
+        if (node.keywords and not is_send) or any(isinstance(a, ast.Starred) for a in node.args):
+            self.report(node, "subset", "calls take positional arguments only (send() also event parameters)")
         if isinstance(func, ast.Attribute):
             if isinstance(func.value, ast.Name) and func.value.id == "math" and func.attr in MATH_FUNCTIONS:
                 self.use.uses_math = True
@@ -296,6 +365,13 @@ class _Checker:
         name = func.id
         if name in ("active", "send"):
             self.sismic_call(node, name)
+            for keyword in node.keywords if name == "send" else ():
+                if keyword.arg is None or keyword.arg in ("delay", "name") or keyword.arg.startswith("_"):
+                    self.report(
+                        node, "subset", "send() parameters are 'name=value' (not **, delay= or name=)"
+                    )
+                else:
+                    self.expr(keyword.value)
             return None
         if name in ("after", "idle"):
             if self.role != "guard":
@@ -311,6 +387,13 @@ class _Checker:
             arity = signature_arity(self.scope.navigation[name])
             if arity is not None:
                 self.arity(node, name, arity)
+        elif name == "print":
+            self.report(
+                node,
+                "subset",
+                "print() writes to Python's console, which a C controller does not have "
+                "(send() an event for the host instead)",
+            )
         else:
             known = ", ".join(sorted(self.scope.navigation)) or "(none registered)"
             self.report(
@@ -334,10 +417,13 @@ class _Checker:
         else:
             self.use.sent.add(arg.value)
             if arg.value not in self.scope.events:
+                # legal: it goes to the bound interpreters (sismic's bind(); the C outbox) and is consumed
                 self.report(
                     node,
                     "event",
-                    f"send({arg.value!r}): no transition of the chart handles event {arg.value!r}",
+                    f"send({arg.value!r}): no transition of the chart handles event {arg.value!r}; it only "
+                    "reaches bound listeners (sismic bind(), the C outbox)",
+                    severity="warning",
                 )
 
     def arity(self, node: ast.Call, name: str, n: int) -> None:
@@ -352,18 +438,26 @@ class _Checker:
 
 
 def check_code(
-    code: str, *, role: Role, element: str, file: str | None, line: int, scope: CodeScope
+    code: str,
+    *,
+    role: Role,
+    element: str,
+    file: str | None,
+    line: int,
+    scope: CodeScope,
+    trigger: str | None = None,
 ) -> CodeUse:
     """Check one guard (``role="guard"``) or action against the subset and the Moore rule.
 
     :param element: the state or transition, e.g. ``transition Drive -> Test for Hill``; findings name
         ``element (role)``.
     :param line: YAML line of the code's first line; findings point at the offending code line.
+    :param trigger: the event of the transition the code belongs to (``event.<parameter>`` needs one).
     :returns: the findings (empty when the code is fine) and the names it reads, assigns, calls, sends.
     """
     # leading blank lines would shift every finding's line
     line += len(code) - len(code.lstrip("\n")) if code.strip() else 0
-    checker = _Checker(role=role, element=element, file=file, line=line, scope=scope)
+    checker = _Checker(role=role, element=element, file=file, line=line, scope=scope, trigger=trigger)
     try:
         tree = ast.parse(code.strip(), mode="eval" if role == "guard" else "exec")
     except SyntaxError as exc:
@@ -395,12 +489,27 @@ def check_chart_code(model: ChartModel, *, navigation: Mapping[str, object]) -> 
         events=model.events,
     )
     total = CodeUse()
+    triggers = {
+        (t.describe(), t.file, t.code_lines.get(r, t.line)): t.event
+        for t in model.transitions
+        for r in ("guard", "action")
+    }
     for element, role, code, line, file in model.iter_code():
-        use = check_code(code, role=role, element=element, file=file, line=line, scope=scope)  # type: ignore[arg-type]
+        trigger = triggers.get((element, file, line)) if role in ("guard", "action") else None
+        use = check_code(
+            code,
+            role=role,  # type: ignore[arg-type]
+            element=element,
+            file=file,
+            line=line,
+            scope=scope,
+            trigger=trigger,
+        )
         total.findings += use.findings
         total.read |= use.read
         total.assigned |= use.assigned
         total.called |= use.called
         total.sent |= use.sent
+        total.event_params |= use.event_params
         total.uses_math |= use.uses_math
     return total.findings, total

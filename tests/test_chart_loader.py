@@ -87,7 +87,7 @@ def test_preamble_allows_only_declarations() -> None:
         ("X: int = 1.5", "declaration of X: 1.5 is not a int"),
         ("X: int = 2 * 3", "declaration of X: value must be a literal, not '2 * 3'"),
         ("X: int = 600  # [1, 500]", "declaration of X: default 600 is outside its range [1, 500]"),
-        ("x = 1", "only declarations 'NAME: int|float|bool = literal' are allowed, found 'x = 1'"),
+        ("x = [1]", "only declarations 'NAME: int|float|bool = literal' are allowed, found 'x = [1]'"),
     ],
 )
 def test_bad_declarations(tmp_path: Path, line: str, message: str) -> None:
@@ -206,3 +206,18 @@ def test_model_helpers_and_machine() -> None:
     assert err.value.message == (
         "no compound state 'Forward' to show as a machine; compound states are: controller, Search"
     )
+
+
+def test_plain_sismic_preamble_infers_the_type_from_the_literal(tmp_path: Path) -> None:
+    """Issue 10: sismic's own charts write 'x = 0'; the literal gives the type."""
+    path = tmp_path / "c.yaml"
+    path.write_text(
+        "statechart:\n  name: c\n  preamble: |\n    x = 0\n    limit = 2.5\n    flag = False\n"
+        "  root state:\n    name: r\n"
+    )
+    decls = load_chart(path).declarations
+    assert [(d.name, d.type, d.value, d.kind) for d in decls.values()] == [
+        ("x", "int", 0, "variable"),
+        ("limit", "float", 2.5, "variable"),
+        ("flag", "bool", False, "variable"),
+    ]

@@ -71,7 +71,7 @@ def test_events_come_from_bool_inputs_in_record_order(tmp_path: Path) -> None:
     rec["wall"], rec["bumpLeft"] = 1, 1
     assert tick_events(model, rec) == ["bumpLeft", "wall"]  # INPUTS_DTYPE order, not document order
     core = render_core(model)["hc_statechart.c"]
-    assert "if (in->bumpLeft != 0) {\n        hc_queue_push(c, &c->external, HC_EV_bumpLeft);" in core
+    assert "if (in->bumpLeft != 0) {\n        (void)hc_queue(c, HC_EV_bumpLeft);" in core
     assert "ping" in core and "in->ping" not in core
 
 
@@ -122,7 +122,9 @@ def test_float_output_in_entry_is_rejected(tmp_path: Path) -> None:
         generate(path, tmp_path / "out")
 
 
-def test_history_without_memory_is_rejected(tmp_path: Path) -> None:
+def test_history_without_memory_reports_where_sismic_raises(tmp_path: Path) -> None:
+    """sismic 1.6.14 raises when a history state without memory is entered before its parent was exited;
+    the C core sets HC_CORE_NO_MEMORY there (differential check in tests/test_sismic_charts.py)."""
     path = _chart(
         tmp_path,
         """\
@@ -134,8 +136,8 @@ def test_history_without_memory_is_rejected(tmp_path: Path) -> None:
             - name: a
         """,
     )
-    with pytest.raises(GenerationError, match="history state needs 'memory"):
-        generate(path, tmp_path / "out")
+    core = render_core(load_chart(path))["hc_statechart.c"]
+    assert "c->error = (uint8_t)(c->error | HC_CORE_NO_MEMORY);" in core
 
 
 def test_more_parallel_leaves_than_the_outputs_hold_is_rejected(tmp_path: Path) -> None:
@@ -165,7 +167,7 @@ def test_int_division_keeps_python_floor_semantics_in_the_generated_text(tmp_pat
         in core
     )
     assert "c->v.x = ((double)c->v.n / 2);" in core
-    assert "(((0 < ((int64_t)in->netAngle)) && (((int64_t)in->netAngle) < 10)))" in core
+    assert "if ((0 < ((int64_t)in->netAngle)) && (((int64_t)in->netAngle) < 10)) {" in core
 
 
 def test_a_model_and_params_together_are_rejected(tmp_path: Path) -> None:
