@@ -103,11 +103,25 @@ def equivalence_command(
     seed: Annotated[int, typer.Option("--seed", help="Mission seed (faults).")] = 1,
     chart: Annotated[Path | None, typer.Option("--chart", help="Statechart YAML (default: thesis).")] = None,
     param: ParamOption = None,
+    random: Annotated[int | None, typer.Option(
+        "--random", min=1, help="Any chart: N random scenarios (events, parameters, inputs, time) "
+        "through sismic and the compiled C instead of missions.")] = None,
+    replay: Annotated[Path | None, typer.Option(
+        "--replay", help="Any chart: run one scenario file (the JSON a divergence prints).")] = None,
+    as_json: Annotated[bool, typer.Option(
+        "--json", help="With --random/--replay: print a JSON report.")] = False,
+    cc: Annotated[Compiler, typer.Option("--cc", help="With --random/--replay: compiler.")] = Compiler.gcc,
 ) -> None:
-    """Run sismic and C back to back on the same inputs; print a summary or the first divergence."""
+    """Run sismic and C back to back on the same inputs; print a summary or the first divergence.
+
+    Missions of the thesis controller in the simulator by default; with --random N (or --replay FILE),
+    random event/time scenarios of any chart (--chart), compared after every step."""
     from generator.equivalence import EquivalenceCase, run_cases
     from statecharts.declarations import parse_param_assignments
 
+    if random is not None or replay is not None:
+        _chart_equivalence(chart, parse_param_assignments(param or []), random, replay, seed, as_json, cc)
+        return
     profiles = [f.strip() for f in faults.split(",") if f.strip()]
     for name in profiles:
         if name not in ("clean", "thesis"):
@@ -126,6 +140,57 @@ def equivalence_command(
     typer.echo(f"{len(reports) - len(bad)}/{len(reports)} missions identical ({ticks} ticks compared)")
     if bad:
         typer.echo(bad[0].divergence_text())
+        raise typer.Exit(1)
+
+
+def _chart_equivalence(chart: Path | None, params: dict[str, str], n: int | None, replay: Path | None,
+                       seed: int, as_json: bool, cc: Compiler) -> None:
+    """``equivalence --chart X --random N``: :mod:`generator.differential`; exit 1 on a divergence."""
+    import json
+    import sys
+
+    from generator.differential import Scenario, compile_chart, run_random
+    from statecharts.loader import load_chart
+
+    if chart is None:
+        raise SimulationError("--random/--replay compare one chart: give --chart CHART", field="--chart")
+    if not chart.is_file():
+        raise GenerationError("no such chart file", file=chart, field="--chart")
+    if n is not None and replay is not None:
+        raise SimulationError("give --random N or --replay FILE, not both", field="--replay")
+    model = load_chart(chart, params=params)
+    library = compile_chart(model, cc=cc.value)
+    scenarios = None
+    if replay is not None:
+        try:
+            text = replay.read_text()
+        except OSError as exc:
+            raise SimulationError(f"cannot read the scenario: {exc.strerror or exc}", file=replay,
+                                  field="--replay") from None
+        scenarios = iter([Scenario.from_json(text, source=str(replay))])
+    total = n if n is not None else 1
+    if as_json or not sys.stdout.isatty():
+        report = run_random(model, library, n=total, seed=seed, scenarios=scenarios)
+    else:
+        from rich.progress import Progress
+
+        with Progress(transient=True) as bar:
+            task = bar.add_task(f"{chart.name}: scenarios", total=total)
+            report = run_random(model, library, n=total, seed=seed, scenarios=scenarios,
+                                progress=lambda k: bar.update(task, completed=k))
+    if as_json:
+        typer.echo(json.dumps(report.to_dict(), indent=2))
+    else:
+        counts = ", ".join(f"{v} {k}" for k, v in sorted(report.verdicts.items()))
+        typer.echo(f"{chart}: {report.scenarios} scenarios, {report.steps} steps compared ({counts}; "
+                   f"seed {seed}, {cc.value})")
+        if report.first is not None:
+            typer.echo(f"DIVERGED: {report.first.detail}")
+            typer.echo("scenario (save as a file and re-run with --replay FILE):")
+            typer.echo(report.first.scenario.to_json())
+        else:
+            typer.echo("sismic and C agree on every step (configuration, variables, sent events)")
+    if not report.agrees:
         raise typer.Exit(1)
 
 
