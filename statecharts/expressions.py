@@ -355,7 +355,8 @@ class _Checker:
                 self.report(
                     node,
                     "subset",
-                    f"call of {ast.unparse(func)} is outside the C-translatable subset "
+                    f"call of {ast.unparse(func)} is outside the C-translatable subset: a method of a "
+                    "Python object in sismic's context, which a C controller does not have "
                     f"(math functions: {', '.join(MATH_FUNCTIONS)})",
                 )
             return self.args(node)

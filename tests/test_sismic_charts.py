@@ -62,7 +62,8 @@ REFUSED = {
     "lists",
     "microwave_with_contracts": "found 'POWER_VALUES = [300, 600, 900, 1200, 1500]'",
     "writer_options": "found 'output = []' (or sismic's 'name = literal'; C has no lists",
-    "stopwatch_external": "call of stopwatch.reset is outside the C-translatable subset",
+    "stopwatch_external": "call of stopwatch.reset is outside the C-translatable subset: a method of a "
+    "Python object",
     "timer": "print() writes to Python's console, which a C controller does not have",
 }
 
