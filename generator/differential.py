@@ -147,6 +147,11 @@ class SismicSide:
         self.model, self.variables, self.period = model, variables, period
         self.interp = Interpreter(to_sismic(model), ignore_contract=True, initial_context={"math": math})
         self.ctx = self.interp._evaluator._context
+        if model.navigation_used:  # bound to this instance's own grid, as runtime.sismic_controller does
+            from runtime.navigation import Navigation
+
+            nav = Navigation.from_parameters(self.ctx, used=model.navigation_used, source=model.source)
+            self.ctx.update(nav.functions())
         self.ctx.update(dict.fromkeys(inputs, 0))
         self.sent: list[Any] = []
         self.interp.bind(self.sent.append)  # sismic's bind(): every event the chart sends
@@ -302,9 +307,11 @@ def _delays(model: ChartModel) -> list[float]:
     return out
 
 
-def _value(rng: random.Random, ctype: str, lo: int | None = None, hi: int | None = None) -> Value:
+def _value(
+    rng: random.Random, ctype: str, lo: int | None = None, hi: int | None = None, *, p_true: float = 0.5
+) -> Value:
     if ctype == "bool":
-        return rng.random() < 0.5
+        return rng.random() < p_true
     if ctype == "int":
         if lo is not None and hi is not None:
             return rng.choice([lo, hi, 0, 1, rng.randint(lo, hi)]) if lo <= 0 <= hi else rng.randint(lo, hi)
@@ -343,7 +350,9 @@ class ScenarioSpace:
             inputs = {}
             for name in self.inputs:
                 spec = INPUTS[name]
-                inputs[name] = _value(rng, spec.type, spec.lo, spec.hi)
+                # flags are mostly off: an input named like an event queues it whenever it is on, and
+                # several at once mostly end in sismic's non-determinism
+                inputs[name] = _value(rng, spec.type, spec.lo, spec.hi, p_true=0.15)
             steps.append(Step(wait=wait, event=event, params=params, inputs=inputs))
         return Scenario(steps=tuple(steps), seed=seed, index=index)
 
@@ -442,18 +451,17 @@ def _raised(
     )
 
 
-def compile_chart(model: ChartModel, *, cc: str = "gcc", work: Path | None = None) -> Path:
-    """Generate and build ``model``'s C core (builds are cached by content, :func:`generator.build.build`)."""
-    import hashlib
+def compile_chart(model: ChartModel, *, cc: str = "gcc") -> Path:
+    """Generate ``model``'s C core into a scratch folder and build it; the library lives in the build
+    cache (keyed by the sources' content, :func:`generator.build.build`), so a chart compiles once."""
     import tempfile
 
-    from generator.build import build, cache_root
+    from generator.build import build
     from generator.generate import generate
 
-    digest = hashlib.sha256(f"{model.source}\0{Path(model.source).read_bytes()!r}".encode()).hexdigest()[:16]
-    folder = (work or Path(tempfile.gettempdir())) / f"hillclimb-differential-{digest}"
-    generate(model, folder)
-    return build(folder, cc=cc, cache_dir=cache_root() / "differential")
+    with tempfile.TemporaryDirectory(prefix="hillclimb-differential-") as scratch:
+        generate(model, scratch)
+        return build(Path(scratch), cc=cc)
 
 
 @dataclass

@@ -164,6 +164,15 @@ def test_cli_random_json_and_replay(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert code != 0 and "not a scenario" in err and "Traceback" not in out + err
 
 
+def test_the_thesis_controller_agrees_on_random_scenarios() -> None:
+    """Random inputs, play presses and waits through the thesis controller (navigation functions bound
+    to each side's own grid): the same chart the missions of tests/test_equivalence.py compare."""
+    model = load_chart(Path(__file__).resolve().parent.parent / "statecharts" / "charts" / "controller.yaml")
+    report = run_random(model, compile_chart(model), n=20, seed=3)
+    assert report.agrees, report.first.detail if report.first else ""
+    assert report.verdicts == {"agree": 20}
+
+
 def test_same_seed_same_scenarios() -> None:
     model, library = _compiled("stopwatch")
     space = scenario_space(model, CSide(library).event_types())
