@@ -503,7 +503,7 @@ def _event_parameters(model: ChartModel, scope: NameScope) -> tuple[list[EventPa
     for p in params:
         if p.event not in members:
             members[p.event] = identifier(p.event, event_taken)
-        field = identifier(p.name, taken.setdefault(p.event, set()))
+        field = identifier(p.name, taken.setdefault(p.event, {"hc_queued"}))  # the local of hc_queue_<event>
         mapping[(p.event, p.name)] = (f"{members[p.event]}.{field}", p.type)
     return params, NameScope(
         names=scope.names,

@@ -121,3 +121,38 @@ def test_untypable_or_conflicting_parameters_are_refused(tmp_path: Path, body: s
     model = load_chart(_chart(tmp_path, text))
     with pytest.raises(GenerationError, match=re.escape(message)):
         render_core(model)
+
+
+def test_event_and_parameter_names_that_clash_with_the_api_or_c(tmp_path: Path) -> None:
+    """Events named like the API's own functions or C keywords, parameters named like the locals."""
+    path = _chart(
+        tmp_path,
+        """\
+        statechart:
+          name: names
+          preamble: |
+            n = 0
+          root state:
+            name: root
+            initial: A
+            states:
+              - name: A
+                transitions:
+                  - event: values
+                    action: n = event.e
+                  - event: int
+                    action: |
+                      n = event.c
+                      send('hc_queue_push', hc_queued=event.c, e=1)
+                  - event: e
+                    action: n = event.hc_queued
+        """,
+    )
+    model = load_chart(path)
+    header = render_core(model)["hc_core.h"]
+    assert "hc_queue_values_2(hc_controller_t *c, int64_t e);" in header
+    assert "hc_queue_int(hc_controller_t *c, int64_t c_);" in header
+    generate(model, tmp_path / "c")
+    build(tmp_path / "c", cc="clang")
+    report = run_random(model, compile_chart(model), n=30, seed=2)
+    assert report.agrees and report.verdicts == {"agree": 30}
