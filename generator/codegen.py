@@ -203,8 +203,8 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     selectors = [_selector(model.states[n], by_source[n], enum, event_ids) for n in names if n in by_source]
 
     return dict(
-        chart=model.name,
-        source=Path(model.source).name,
+        chart=comment(model.name),
+        source=comment(Path(model.source).name),
         description=comment(model.description),
         control_period=float_literal(control_period),
         queue_size=EVENT_QUEUE_SIZE,
@@ -244,7 +244,8 @@ def _names(
         names[out.name] = (f"c->v.{member}", out.type, True)
         variables.append(
             dict(
-                name=out.name,
+                name=comment(out.name),
+                string=c_string(out.name),
                 member=member,
                 ctype=C_TYPES[out.type],
                 type=out.type,
@@ -263,7 +264,7 @@ def _names(
             names[decl.name] = (macro, decl.type, False)
             parameters.append(
                 dict(
-                    name=decl.name,
+                    name=comment(decl.name),
                     macro=macro,
                     value=f"({init})",
                     type=decl.type,
@@ -275,7 +276,8 @@ def _names(
             names[decl.name] = (f"c->v.{member}", decl.type, True)
             variables.append(
                 dict(
-                    name=decl.name,
+                    name=comment(decl.name),
+                    string=c_string(decl.name),
                     member=member,
                     ctype=C_TYPES[decl.type],
                     type=decl.type,
@@ -418,5 +420,8 @@ def _selector(
         ]
         groups.append(dict(event=event, classes=classes))
     return dict(
-        state=state.name, enum=enum[state.name], function=f"transitions_{enum[state.name][5:]}", groups=groups
+        state=comment(state.name),
+        enum=enum[state.name],
+        function=f"transitions_{enum[state.name][5:]}",
+        groups=groups,
     )

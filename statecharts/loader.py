@@ -26,8 +26,11 @@ from statecharts.expressions import check_chart_code
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, Contracts, Declaration, StateKind, StateModel, TransitionModel
 from statecharts.yaml_source import (
+    check_name,
+    check_state_limits,
     checked_mapping,
     code_line,
+    include_path,
     read_contracts,
     read_yaml,
     scalar_text,
@@ -82,6 +85,8 @@ class _Build:
     aliases: dict[str, dict[str, str]] = field(default_factory=dict)
     including: tuple[Path, ...] = ()
     lenient: bool = False
+    #: nesting level of each state added so far (the root is 1), for the limits of issue 12 item 7
+    depths: dict[str, int] = field(default_factory=dict)
 
 
 def _chart_root(path: Path, build: _Build) -> tuple[CommentedMap, CommentedMap]:
@@ -96,6 +101,7 @@ def _chart_root(path: Path, build: _Build) -> tuple[CommentedMap, CommentedMap]:
     for key in ("name", "root state"):
         if key not in chart:
             raise ChartError(f"statechart: missing key {key!r}", file=path, line=yaml_line(chart))
+    check_name(str(chart["name"]), "statechart", file=path, line=yaml_line(chart, "name"))
     preamble = scalar_text(chart, "preamble", "statechart", file=path)
     if preamble is not None:
         decls = parse_preamble(
@@ -125,6 +131,12 @@ def _state(
     if written is None:
         raise ChartError("state: missing 'name'", file=file, line=yaml_line(node))
     what = f"state {name or written}"
+    check_name(written, "state", file=file, line=yaml_line(node, "name"))
+    if name is None or name not in build.depths:
+        build.depths[name or written] = build.depths[parent] + 1 if parent is not None else 1
+        check_state_limits(
+            len(build.depths), build.depths[name or written], what, file=file, line=yaml_line(node)
+        )
     if "include" in node:
         return _include(node, written, parent=parent, file=file, build=build)
     if name is None:
@@ -241,7 +253,7 @@ def _include(node: CommentedMap, name: str, *, parent: str | None, file: Path, b
                 file=file,
                 line=yaml_line(node, key),
             )
-    target = file.parent / str(node["include"])
+    target = include_path(node["include"], file=file, line=yaml_line(node, "include"), what=what)
     if target.resolve() in build.including or target.resolve() == file.resolve():
         raise ChartError(
             f"{what}: include cycle through {target}", file=file, line=yaml_line(node, "include")
@@ -285,6 +297,9 @@ def _transitions(node: CommentedMap, source: str, *, file: Path, build: _Build) 
         what = f"transition {i + 1} of state {source}"
         item = checked_mapping(item, what, file=file, line=line, keys=TRANSITION_KEYS)
         target = scalar_text(item, "target", what, file=file)
+        event = scalar_text(item, "event", what, file=file)
+        if event is not None:
+            check_name(event, f"{what}: event", file=file, line=yaml_line(item, "event"))
         priority = item.get("priority", 0)
         if isinstance(priority, str) and priority in _PRIORITIES:
             priority = _PRIORITIES[priority]
@@ -298,7 +313,7 @@ def _transitions(node: CommentedMap, source: str, *, file: Path, build: _Build) 
             dict(
                 source=source,
                 target=target,
-                event=scalar_text(item, "event", what, file=file),
+                event=event,
                 guard=scalar_text(item, "guard", what, file=file),
                 action=scalar_text(item, "action", what, file=file),
                 priority=priority,

@@ -1,15 +1,29 @@
 """Reading sismic YAML with ruamel.yaml: line numbers, typed access, errors naming file:line.
 
 Helpers of :mod:`statecharts.loader`; every malformed piece is one :class:`ChartError`.
+
+The YAML-level limits of issue 12 (items 4 and 7) live here, each in its own function: the size and
+nesting of one file and the tags it may use (:func:`check_yaml_events`, before anything is built), the
+size and nesting of the code in it (:func:`check_code_sizes`), include names (:func:`include_path`) and
+the number and nesting of states of the composed chart (:func:`check_state_limits`). The README's
+"Limits" section lists them.
 """
 
 from __future__ import annotations
 
+import ast
+import unicodedata
 from pathlib import Path
 
 from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
+from ruamel.yaml.events import (
+    AliasEvent,
+    CollectionEndEvent,
+    CollectionStartEvent,
+    Event,
+)
 from ruamel.yaml.scalarstring import FoldedScalarString, LiteralScalarString
 
 from hillclimb.errors import ChartError
@@ -17,21 +31,189 @@ from statecharts.model import Condition, Contracts
 
 CONTRACT_KEYS = ("before", "after", "always")
 
+#: largest chart file read (bytes); the thesis controller's three files are ~20 kB together.
+MAX_CHART_BYTES = 1_000_000
+#: deepest nesting of YAML mappings/sequences in one file (a state level takes two: ``states:`` + item);
+#: ruamel.yaml's composer is recursive, so without it a deep file is a RecursionError.
+MAX_YAML_DEPTH = 100
+#: most aliases (``*name``) in one file: an alias of an alias of ... is a YAML "billion laughs".
+MAX_YAML_ALIASES = 100
+#: the only tags a chart may carry: YAML's core schema (``!!python/...`` and local ``!tags`` are refused).
+CORE_TAGS = frozenset(
+    f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "seq", "map")
+)
+#: most states of a composed chart (includes counted) and deepest state nesting; the thesis controller
+#: has 33 states, 4 levels deep.
+MAX_STATES = 1000
+MAX_STATE_DEPTH = 32
+#: longest state/event/chart name (characters): names become C string literals, and C99 compilers need
+#: only support 4095 characters in one (a transition label joins two names).
+MAX_NAME_CHARS = 200
+#: longest code of one guard/action/entry/exit/contract/preamble (characters) and deepest nesting of its
+#: syntax tree: the checker and the C translator walk the tree recursively.
+MAX_CODE_CHARS = 10_000
+MAX_CODE_DEPTH = 64
+#: the keys whose values are code (a contract item's key is its kind)
+CODE_KEYS = frozenset({"on entry", "on exit", "guard", "action", "preamble", *CONTRACT_KEYS})
+#: longest include name (characters); Linux refuses path components over 255 bytes (ENAMETOOLONG).
+MAX_INCLUDE_CHARS = 255
+
 
 def read_yaml(path: Path) -> object:
-    """Round-trip-parse ``path`` (line numbers kept); :class:`ChartError` with the line on bad YAML."""
+    """Round-trip-parse ``path`` (line numbers kept); :class:`ChartError` with the line on bad YAML.
+
+    The file must be UTF-8 text of at most :data:`MAX_CHART_BYTES`, within the limits of
+    :func:`check_yaml_events` and :func:`check_code_sizes`.
+    """
     try:
-        text = path.read_text(encoding="utf-8")
+        with path.open("rb") as stream:
+            raw = stream.read(MAX_CHART_BYTES + 1)
     except OSError as exc:
         raise ChartError(f"cannot read chart: {exc.strerror or exc}", file=path) from None
+    if len(raw) > MAX_CHART_BYTES:
+        raise ChartError(f"chart file is larger than {MAX_CHART_BYTES} bytes", file=path)
     try:
-        return YAML(typ="rt").load(text)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        at = raw[: exc.start].count(b"\n") + 1
+        raise ChartError(
+            f"not a UTF-8 text file (byte 0x{raw[exc.start]:02x} at offset {exc.start})", file=path, line=at
+        ) from None
+    try:
+        check_yaml_events(YAML(typ="rt").parse(text), path)
+        data = YAML(typ="rt").load(text)
     except MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
         raise ChartError(f"invalid YAML: {exc.problem or exc.context}", file=path, line=line) from None
     except YAMLError as exc:
         raise ChartError(f"invalid YAML: {exc}", file=path) from None
+    except RecursionError:  # a backstop: check_yaml_events bounds the nesting first
+        raise ChartError("YAML nested too deeply to parse", file=path) from None
+    check_code_sizes(data, path)
+    return data
+
+
+def check_yaml_events(events: object, path: Path) -> None:
+    """Refuse, from the parser's event stream (iterative, so before any recursion), YAML nested deeper
+    than :data:`MAX_YAML_DEPTH`, more than :data:`MAX_YAML_ALIASES` aliases, and any tag outside
+    :data:`CORE_TAGS` (``!!python/name:...`` would otherwise reach the loader as an object)."""
+    depth = aliases = 0
+    for event in events:  # type: ignore[attr-defined]
+        assert isinstance(event, Event)
+        line: int | None = event.start_mark.line + 1 if event.start_mark is not None else None
+        tag = getattr(event, "tag", None)
+        if tag is not None and str(tag) not in CORE_TAGS:
+            shown = str(tag).replace("tag:yaml.org,2002:", "!!")
+            raise ChartError(
+                f"YAML tag {shown[:80]!r} is not allowed in a chart (only plain YAML values)",
+                file=path,
+                line=line,
+            )
+        if isinstance(event, CollectionStartEvent):
+            depth += 1
+            if depth > MAX_YAML_DEPTH:
+                raise ChartError(
+                    f"YAML nested deeper than {MAX_YAML_DEPTH} mappings/sequences", file=path, line=line
+                )
+        elif isinstance(event, CollectionEndEvent):
+            depth -= 1
+        elif isinstance(event, AliasEvent):
+            aliases += 1
+            if aliases > MAX_YAML_ALIASES:
+                raise ChartError(f"more than {MAX_YAML_ALIASES} YAML aliases", file=path, line=line)
+
+
+def _code_depth(tree: ast.AST) -> int:
+    """Depth of a syntax tree, iteratively (a recursive walk is what fails on a 20 000-term guard)."""
+    deepest, stack = 0, [(tree, 1)]
+    while stack:
+        node, depth = stack.pop()
+        deepest = max(deepest, depth)
+        stack.extend((child, depth + 1) for child in ast.iter_child_nodes(node))
+    return deepest
+
+
+def check_code_sizes(data: object, path: Path) -> None:
+    """Refuse code (values of :data:`CODE_KEYS`) longer than :data:`MAX_CODE_CHARS` or nested deeper
+    than :data:`MAX_CODE_DEPTH`, naming the line. Syntax errors are left to the chart checker."""
+    seen: set[int] = set()
+    stack = [data]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:  # an alias shares its node: walk it once
+            continue
+        seen.add(id(node))
+        if isinstance(node, CommentedSeq):
+            stack.extend(node)
+        elif isinstance(node, CommentedMap):
+            for key, value in node.items():
+                if isinstance(value, (CommentedMap, CommentedSeq)):
+                    stack.append(value)
+                elif isinstance(key, str) and key in CODE_KEYS and value is not None:
+                    _check_code(str(value), path, yaml_line(node, key, value=True), key)
+
+
+def _check_code(code: str, path: Path, line: int, key: str) -> None:
+    if len(code) > MAX_CODE_CHARS:
+        raise ChartError(f"{key}: code longer than {MAX_CODE_CHARS} characters", file=path, line=line)
+    try:
+        tree = ast.parse(code.strip(), mode="exec")
+    except SyntaxError:
+        return  # reported with its message by the checker
+    except (RecursionError, MemoryError):
+        raise ChartError(f"{key}: code nested too deeply to parse", file=path, line=line) from None
+    if _code_depth(tree) > MAX_CODE_DEPTH:
+        raise ChartError(
+            f"{key}: code nested deeper than {MAX_CODE_DEPTH} levels (split the expression)",
+            file=path,
+            line=line,
+        )
+
+
+def check_name(name: str, what: str, *, file: Path | str, line: int) -> None:
+    """A state/event/chart name: at most :data:`MAX_NAME_CHARS` characters, no control characters
+    (a NUL would end the name's C string; a newline its diagram label)."""
+    if len(name) > MAX_NAME_CHARS:
+        raise ChartError(f"{what}: name longer than {MAX_NAME_CHARS} characters", file=file, line=line)
+    bad = next((ch for ch in name if unicodedata.category(ch) in ("Cc", "Cs")), None)
+    if bad is not None:
+        raise ChartError(
+            f"{what}: name contains the control character U+{ord(bad):04X}", file=file, line=line
+        )
+
+
+def include_path(value: object, *, file: Path, line: int, what: str) -> Path:
+    """The file an ``include:`` names, relative to the including file: a string of at most
+    :data:`MAX_INCLUDE_CHARS` characters without control characters, and a path the system can look up
+    (no ENAMETOOLONG traceback)."""
+    if isinstance(value, (CommentedMap, CommentedSeq)) or value is None:
+        raise ChartError(f"{what}: 'include' must be a file name", file=file, line=line)
+    name = str(value)
+    if not name.strip() or len(name) > MAX_INCLUDE_CHARS:
+        raise ChartError(
+            f"{what}: include name must have 1 to {MAX_INCLUDE_CHARS} characters", file=file, line=line
+        )
+    if any(unicodedata.category(ch) in ("Cc", "Cs") for ch in name):
+        raise ChartError(f"{what}: include name contains a control character", file=file, line=line)
+    target = file.parent / name
+    try:
+        target.resolve().is_file()
+    except (OSError, ValueError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise ChartError(
+            f"{what}: cannot look up included chart {name!r}: {reason}", file=file, line=line
+        ) from None
+    return target
+
+
+def check_state_limits(count: int, depth: int, what: str, *, file: Path | str, line: int) -> None:
+    """The composed chart stays within :data:`MAX_STATES` states and :data:`MAX_STATE_DEPTH` levels
+    (checked as each state is added, so an include bomb stops at once)."""
+    if count > MAX_STATES:
+        raise ChartError(f"{what}: the chart has more than {MAX_STATES} states", file=file, line=line)
+    if depth > MAX_STATE_DEPTH:
+        raise ChartError(f"{what}: states nested deeper than {MAX_STATE_DEPTH} levels", file=file, line=line)
 
 
 def yaml_line(node: object, key: str | None = None, *, value: bool = False) -> int:
