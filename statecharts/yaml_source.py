@@ -136,7 +136,9 @@ def _code_depth(tree: ast.AST) -> int:
 
 def check_code_sizes(data: object, path: Path) -> None:
     """Refuse code (values of :data:`CODE_KEYS`) longer than :data:`MAX_CODE_CHARS` or nested deeper
-    than :data:`MAX_CODE_DEPTH`, naming the line. Syntax errors are left to the chart checker."""
+    than :data:`MAX_CODE_DEPTH`, and any text with a control character (NUL, escape, ...; sismic
+    re-reads the chart as YAML, which refuses them), naming the line. Syntax errors are left to the
+    chart checker."""
     seen: set[int] = set()
     stack = [data]
     while stack:
@@ -150,8 +152,24 @@ def check_code_sizes(data: object, path: Path) -> None:
             for key, value in node.items():
                 if isinstance(value, (CommentedMap, CommentedSeq)):
                     stack.append(value)
-                elif isinstance(key, str) and key in CODE_KEYS and value is not None:
-                    _check_code(str(value), path, yaml_line(node, key, value=True), key)
+                    continue
+                line = yaml_line(node, key, value=True)
+                for text in (key, value):
+                    # only a "\0"-style escape gets here; the YAML reader refuses raw control characters
+                    bad = next((c for c in text if _is_control(c)), None) if isinstance(text, str) else None
+                    if bad is not None:
+                        raise ChartError(
+                            f"{key!s:.40}: text contains the control character U+{ord(bad):04X}",
+                            file=path,
+                            line=line,
+                        )
+                if isinstance(key, str) and key in CODE_KEYS and value is not None:
+                    _check_code(str(value), path, line, key)
+
+
+def _is_control(ch: str) -> bool:
+    """A character no chart text may hold: controls other than tab/newline/CR, and lone surrogates."""
+    return ch not in "\t\n\r" and unicodedata.category(ch) in ("Cc", "Cs")
 
 
 def _check_code(code: str, path: Path, line: int, key: str) -> None:
