@@ -134,15 +134,8 @@ def _plane(doc: LVDocument, obj: Node, mesh_bounds: list[np.ndarray], warnings: 
         if abs(pos[2]) > 1e-6:
             warnings.append(f"plane {ident!r} is at z = {pos[2]:g}; the floor is taken at z = 0")
         return []
-    stl_path = doc.path.parent / Path(*PureWindowsPath(model).parts)
-    if not stl_path.is_file():
-        el = base.child("Model File (.stl)")
-        raise WorldError(
-            f"STL scene {model!r} not found (looked for {stl_path})",
-            file=doc.path,
-            line=el.line if el else base.line,
-            field=f"{ident}.Model File (.stl)",
-        )
+    el = base.child("Model File (.stl)")
+    stl_path = scene_file(doc, model, line=el.line if el else base.line, field=f"{ident}.Model File (.stl)")
     tris = read_stl(stl_path)
     if len(tris) == 0:
         raise WorldError("STL scene has no facets", file=stl_path)
@@ -153,6 +146,49 @@ def _plane(doc: LVDocument, obj: Node, mesh_bounds: list[np.ndarray], warnings: 
     solids, more = mesh_solids(tris)
     warnings.extend(f"{stl_path.name}: {w}" for w in more)
     return list(solids)
+
+
+def scene_file(doc: LVDocument, written: str, *, line: int, field: str) -> Path:
+    """The file a scene path of the XML names, inside the environment's folder only (issue 12 item 3).
+
+    CyberSim writes a relative Windows path beside the XML (``Foo RSC\\stl\\scene.stl``). Refused,
+    before anything is opened: absolute paths and drives (``/etc/x``, ``C:\\x``, ``\\\\host\\x``),
+    ``..`` components, and a path whose real location (symlinks followed) leaves the folder. The
+    error names the path as written, never anything read from the file.
+    """
+    folder = doc.path.parent
+    windows = PureWindowsPath(written)
+    parts = [part for part in windows.parts if part not in ("", ".")]
+    if windows.drive or windows.root or written.startswith("/") or ".." in parts or "\x00" in written:
+        raise WorldError(
+            f"scene path {written[:200]!r} must be relative to the environment's folder, without '..'",
+            file=doc.path,
+            line=line,
+            field=field,
+        )
+    target = folder.joinpath(*parts)
+    try:
+        real, inside = target.resolve(), folder.resolve()
+        found = real.is_file()
+    except (OSError, ValueError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise WorldError(f"cannot look up scene {written[:200]!r}: {reason}", file=doc.path, line=line,
+                         field=field) from None
+    if not real.is_relative_to(inside):
+        raise WorldError(
+            f"scene path {written[:200]!r} leads outside the environment's folder (through a link)",
+            file=doc.path,
+            line=line,
+            field=field,
+        )
+    if not found:
+        raise WorldError(
+            f"STL scene {written[:200]!r} not found (looked for {target})",
+            file=doc.path,
+            line=line,
+            field=field,
+        )
+    return target
 
 
 def _robot(doc: LVDocument, obj: Node, warnings: list[str]) -> tuple[StartPose, str]:

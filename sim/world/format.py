@@ -153,6 +153,8 @@ def world_from_yaml(text: str, *, file: str | None = None) -> World:
         raise WorldError(f"YAML syntax error: {exc.problem or exc.context}", file=file, line=line) from None
     except YAMLError as exc:
         raise WorldError(f"YAML error: {exc}", file=file) from None
+    except RecursionError:  # ruamel.yaml composes recursively (issue 12: no traceback on any input)
+        raise WorldError("YAML nested too deeply to parse", file=file) from None
     if data is None:
         raise WorldError(f"world file is empty; expected a mapping with format: {FORMAT}", file=file, line=1)
     _validate(data, file)

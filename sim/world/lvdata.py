@@ -4,16 +4,28 @@ LVData is a tree of typed elements (``Cluster``, ``Array``, ``Object``, ``SGL``,
 ``Boolean``…), each with a ``<Name>`` child and, for scalars, a ``<Val>``. ``Object`` elements also carry
 a ``<Class>`` such as ``NI_Robotics_Simulator.lvlib:3D_Physics_Box.lvclass``. Values are SGL (float32)
 printed with 5 decimals, so angles in radians are only good to about ±5·10⁻⁶ rad.
+
+Parsing goes through defusedxml's SAX parser (issue 12 item 3): a file that declares entities (the
+"billion laughs" bomb) or refers to external ones (XXE) is one :class:`WorldError`, at once; external
+entities are never resolved. CyberSim never writes a DTD or an entity.
 """
 
 from __future__ import annotations
 
+import io
 import math
-import xml.parsers.expat
+import xml.sax
+import xml.sax.handler
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import defusedxml
+import defusedxml.sax
+
 from hillclimb.errors import WorldError
+
+#: largest environment file read (bytes); CyberSim's own are ~90 kB.
+MAX_XML_BYTES = 20_000_000
 
 
 @dataclass
@@ -67,7 +79,8 @@ class LVDocument:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         try:
-            data = self.path.read_bytes()
+            with self.path.open("rb") as stream:
+                data = stream.read(MAX_XML_BYTES + 1)
         except OSError as exc:
             raise WorldError(f"cannot read CyberSim environment: {exc.strerror}", file=self.path) from None
         self.root = _parse(data, self.path)
@@ -134,34 +147,62 @@ class LVDocument:
         return text == "1"
 
 
+class _TreeBuilder(xml.sax.handler.ContentHandler):
+    """SAX events → :class:`Node` tree with line numbers (text gathered in parts: no quadratic ``+=``)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.stack: list[tuple[Node, list[str]]] = []
+        self.roots: list[Node] = []
+        self.locator: xml.sax.xmlreader.Locator | None = None
+
+    def setDocumentLocator(self, locator: xml.sax.xmlreader.Locator) -> None:  # noqa: N802 - SAX API
+        self.locator = locator
+
+    def startElement(self, name: str, attrs: object) -> None:  # noqa: N802 - SAX API
+        line = (self.locator.getLineNumber() or 0) if self.locator is not None else 0
+        node = Node(tag=name, line=line)
+        (self.stack[-1][0].children if self.stack else self.roots).append(node)
+        self.stack.append((node, []))
+
+    def endElement(self, name: str) -> None:  # noqa: N802 - SAX API
+        node, parts = self.stack.pop()
+        node.text = "".join(parts)
+
+    def characters(self, content: str) -> None:
+        if self.stack:
+            self.stack[-1][1].append(content)
+
+
 def _parse(data: bytes, path: Path) -> Node:
-    parser = xml.parsers.expat.ParserCreate()
-    stack: list[Node] = []
-    roots: list[Node] = []
-
-    def start(tag: str, _attrs: dict[str, str]) -> None:
-        node = Node(tag=tag, line=parser.CurrentLineNumber)
-        (stack[-1].children if stack else roots).append(node)
-        stack.append(node)
-
-    def end(_tag: str) -> None:
-        stack.pop()
-
-    def chars(text: str) -> None:
-        if stack:
-            stack[-1].text += text
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = end
-    parser.CharacterDataHandler = chars
+    if len(data) > MAX_XML_BYTES:
+        raise WorldError(f"CyberSim environment is larger than {MAX_XML_BYTES} bytes", file=path)
+    builder = _TreeBuilder()
+    parser = defusedxml.sax.make_parser()  # forbids entity declarations and external references
+    parser.setContentHandler(builder)
     try:
-        parser.Parse(data, True)
-    except xml.parsers.expat.ExpatError as exc:
+        parser.parse(io.BytesIO(data))
+    except defusedxml.EntitiesForbidden:
         raise WorldError(
-            f"malformed XML: {xml.parsers.expat.ErrorString(exc.code)} (column {exc.offset + 1})",
+            "XML entity declarations are not allowed (CyberSim environments have none; refused "
+            "to expand them)",
             file=path,
-            line=exc.lineno,
+            line=_line(builder),
         ) from None
-    if not roots:
+    except (defusedxml.ExternalReferenceForbidden, defusedxml.DTDForbidden, defusedxml.NotSupportedError):
+        raise WorldError(
+            "XML external references are not allowed (never resolved)", file=path, line=_line(builder)
+        ) from None
+    except xml.sax.SAXParseException as exc:
+        raise WorldError(
+            f"malformed XML: {exc.getMessage()} (column {(exc.getColumnNumber() or 0) + 1})",
+            file=path,
+            line=exc.getLineNumber(),
+        ) from None
+    if not builder.roots:
         raise WorldError("malformed XML: no root element", file=path, line=1)
-    return roots[0]
+    return builder.roots[0]
+
+
+def _line(builder: _TreeBuilder) -> int | None:
+    return builder.locator.getLineNumber() if builder.locator is not None else None

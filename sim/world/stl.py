@@ -80,8 +80,8 @@ def _read_ascii(data: bytes, path: Path) -> np.ndarray:
         key = words[0].lower()
         if expect == "solid":
             if key != "solid":
-                raise WorldError(
-                    f"ASCII STL must start with 'solid', found {raw.strip()[:40]!r}", file=path, line=lineno
+                raise WorldError(  # nothing of the line is echoed: it need not be an STL file at all
+                    "not an STL file: an ASCII STL starts with 'solid'", file=path, line=lineno
                 )
             expect = "facet"
         elif key == "facet" and expect == "facet":
