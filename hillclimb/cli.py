@@ -67,6 +67,10 @@ def main(argv: list[str] | None = None) -> int:
     except HillclimbError as exc:
         typer.echo(f"error: {exc.describe()}", err=True)
         return 2
+    except OSError as exc:  # a backstop: each command turns the OSErrors it expects into clear errors
+        where = f"{exc.filename}: " if exc.filename else ""
+        typer.echo(f"error: {where}{exc.strerror or exc}", err=True)
+        return 2
     except KeyboardInterrupt:
         typer.echo("interrupted", err=True)
         return 130

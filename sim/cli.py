@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import signal
 import sys
+import threading
+from collections.abc import Callable
 from enum import StrEnum
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -14,8 +18,6 @@ import typer
 from hillclimb.errors import SimulationError
 
 if TYPE_CHECKING:
-    from collections.abc import Callable
-
     from sim.interface import Controller
     from sim.mission import MissionResult
     from sim.world.model import World
@@ -40,6 +42,55 @@ class Odometry(StrEnum):
 def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
     if path.suffix.lower() not in allowed:
         raise SimulationError(f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option)
+
+
+#: longest mission ``--max-time`` accepted, s (~11.6 days simulated; 1e308 overflowed the tick count)
+MAX_MISSION_TIME = 1e6
+
+
+def _output_folder(path: Path, option: str) -> None:
+    """Create the folder of an output file before the mission runs, so an uncreatable or read-only
+    folder is one clear error at once instead of a traceback after the simulation (issue 12 item 6)."""
+    folder = path.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SimulationError(f"cannot create folder {folder}: {exc.strerror or exc}", field=option) from None
+    if not folder.is_dir() or not os.access(folder, os.W_OK):
+        raise SimulationError(f"cannot write into folder {folder}", field=option)
+
+
+def _write_output(option: str, path: Path, write: Callable[[], object]) -> None:
+    try:
+        write()
+    except OSError as exc:
+        raise SimulationError(f"cannot write {path}: {exc.strerror or exc}", field=option) from None
+
+
+class _Interrupt:
+    """SIGINT during a mission: remember it, so the mission stops at a tick boundary and what was
+    simulated is still written (issue 12 item 8); a second SIGINT interrupts at once."""
+
+    def __init__(self) -> None:
+        self.received = False
+        self._previous: Any = None
+
+    def __enter__(self) -> _Interrupt:
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+
+    def _handle(self, signum: int, frame: object) -> None:
+        if self.received:
+            raise KeyboardInterrupt
+        self.received = True
+
+    def __call__(self) -> bool:
+        return self.received
 
 
 def run(
@@ -97,10 +148,17 @@ def run(
     from statecharts.declarations import parse_param_assignments
 
     params = parse_param_assignments(param or [])
+    if not (math.isfinite(max_time) and max_time <= MAX_MISSION_TIME):
+        raise SimulationError(
+            f"must be a finite number of seconds up to {MAX_MISSION_TIME:g}, got {max_time!r}",
+            field="--max-time",
+        )
     if plot is not None:
         _check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
+        _output_folder(plot, "--plot")
     if trace is not None:
         _check_output_suffix(trace, (".npz",), "--trace")
+        _output_folder(trace, "--trace")
     the_world = load_world(world)
     ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
     config = SimConfig(odometry=odometry.value)
@@ -112,31 +170,42 @@ def run(
             start_jitter(the_world, seed=seed, position_sd=0.02, heading_sd=math.radians(2.0), config=config)
         ]
     record = trace is not None or plot is not None
-    results = _run_with_progress(
-        run_missions,
-        the_world,
-        ctl,
-        seeds=[seed],
-        config=config,
-        faults=faults.value,
-        max_time=max_time,
-        record=record,
-        start_poses=start_poses,
-        quiet=as_json,
-    )
+    with _Interrupt() as interrupt:
+        results = _run_with_progress(
+            run_missions,
+            the_world,
+            ctl,
+            seeds=[seed],
+            config=config,
+            faults=faults.value,
+            max_time=max_time,
+            record=record,
+            start_poses=start_poses,
+            quiet=as_json,
+            stop=interrupt,
+        )
     result = results[0]
     if trace is not None and result.trace is not None:
-        trace.parent.mkdir(parents=True, exist_ok=True)
-        result.trace.save(trace)
+        _write_output("--trace", trace, lambda: result.trace.save(trace))  # type: ignore[union-attr]
     if plot is not None and result.trace is not None:
         from sim.world.picture import save_world_picture
 
-        plot.parent.mkdir(parents=True, exist_ok=True)
         title = (
             f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
             f" after {result.mission_time:.0f} s"
         )
-        save_world_picture(the_world, plot, trajectory=result.trace.xy(), title=title)
+        _write_output(
+            "--plot",
+            plot,
+            lambda: save_world_picture(the_world, plot, trajectory=result.trace.xy(), title=title),  # type: ignore[union-attr]
+        )
+    if interrupt.received:
+        typer.echo(
+            f"interrupted at {result.mission_time:.1f} s simulated"
+            + (f"; trace written to {trace} (marked interrupted)" if trace is not None else ""),
+            err=True,
+        )
+        raise typer.Exit(130)
     summary = {
         "world": the_world.name,
         "controller": controller.value,
@@ -198,8 +267,8 @@ def show(
 
     _check_output_suffix(output, (".png", ".svg", ".pdf"), "--output")
     the_world = load_world(world)
-    output.parent.mkdir(parents=True, exist_ok=True)
-    save_world_picture(the_world, output, title=the_world.name)
+    _output_folder(output, "--output")
+    _write_output("--output", output, lambda: save_world_picture(the_world, output, title=the_world.name))
     typer.echo(f"wrote {output}")
 
 
@@ -214,7 +283,7 @@ def import_cybersim(
     the_world, warnings = do_import(xml)
     for warning in warnings:
         typer.echo(f"warning: {warning}", err=True)
-    output.parent.mkdir(parents=True, exist_ok=True)
+    _output_folder(output, "--output")
     save_world(the_world, output)
     ramps = the_world.ramps()
     typer.echo(

@@ -52,10 +52,14 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
                  config: SimConfig | None = None,
                  faults: FaultProfile | str = "clean", max_time: float = 3600.0,
                  start_poses: Sequence[StartPose] | None = None, record: bool = False,
-                 progress: Callable[[float], None] | None = None) -> list[MissionResult]:
+                 progress: Callable[[float], None] | None = None,
+                 stop: Callable[[], bool] | None = None) -> list[MissionResult]:
     """Run ``len(seeds)`` missions in lockstep, robot ``i`` controlled by ``controller``'s robot ``i``.
 
     :param progress: called now and then with the fraction of ``max_time`` simulated.
+    :param stop: asked before every tick (e.g. "was SIGINT received?"); when it answers true the
+        missions end where they are: outcome ``running``, detail ``interrupted``, and the traces hold
+        every tick simulated so far with ``interrupted: true`` in their metadata (issue 12 item 8).
     """
     seeds = [int(s) for s in seeds]
     if getattr(controller, "n", None) != len(seeds):
@@ -75,7 +79,11 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     # a controller that can run inside the simulator's loop (the C core) does many ticks per call;
     # recording needs every tick in Python, so it takes the plain path
     closed_loop = getattr(controller, "step_closed_loop", None) if recorder is None else None
+    interrupted = False
     while sim.running:
+        if stop is not None and stop():
+            interrupted = True
+            break
         try:
             if closed_loop is not None:
                 closed_loop(sim)
@@ -100,18 +108,21 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     for i, seed in enumerate(seeds):
         st = sim.state[i]
         outcome = outcome_name(int(st[S_OUT]))
+        end = sim.tick if outcome == "running" else int(st[S_ENDT])  # "running": interrupted
         trace = None
         if recorder is not None:
             trace = recorder.trace(i, {
                 "world": world.name, "seed": seed, "controller": type(controller).__name__,
                 "params": getattr(controller, "params", None), "faults": profile.to_dict(),
-                "config": config.to_dict(), "outcome": outcome, "dt": config.dt})
+                "config": config.to_dict(), "outcome": outcome, "dt": config.dt,
+                "interrupted": interrupted})
         results.append(MissionResult(
             seed=seed, outcome=outcome,
             search_time=float(st[S_CLIMBT] * config.dt) if st[S_CLIMBT] >= 0 else None,
-            mission_time=float(st[S_ENDT] * config.dt), collisions=int(st[S_COLL]),
+            mission_time=float(end * config.dt), collisions=int(st[S_COLL]),
             distance=float(st[S_DIST]),
-            ticks=int(st[S_ENDT]), trace=trace, detail=detail if outcome == "error" else ""))
+            ticks=end, trace=trace,
+            detail=detail if outcome == "error" else "interrupted" if interrupted else ""))
     return results
 
 

@@ -246,6 +246,10 @@ def parse_param_assignments(items: list[str] | tuple[str, ...]) -> dict[str, str
         name, sep, value = item.partition("=")
         if not sep or not name.strip():
             raise ParameterError(f"expected NAME=VALUE, got {item!r}", field="--param")
+        if not item.isascii():  # int("８０") is 80 in Python: refuse rather than store fullwidth digits
+            raise ParameterError(
+                f"{item!r}: only ASCII is accepted (digits 0-9, '.', '-', 'e')", field="--param"
+            )
         out[name.strip()] = value.strip()
     return out
 
