@@ -28,9 +28,11 @@ from typing import Any
 
 import numpy as np
 from sismic.code import PythonEvaluator
+from sismic.exceptions import CodeEvaluationError, ContractError
 from sismic.interpreter import Interpreter
 from sismic.model import Event, Transition
 
+from hillclimb.errors import SimulationError
 from runtime.navigation import Navigation
 from sim.interface import INPUTS_DTYPE, PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH
 from statecharts.loader import load_chart
@@ -116,6 +118,9 @@ class SismicController:
         self._climb, self._done = climb_state, done_state
         self._fields = [f for f in INPUTS_DTYPE.names or () if f in self.model.inputs_used]
         zeros = dict.fromkeys(INPUTS_DTYPE.names or (), 0)
+        #: robot → description of the contract it violated (issue 12 item 4); that robot is not stepped
+        #: again, and :func:`sim.mission.run_missions` ends its run as ``contract_violation``
+        self.violations: dict[int, str] = {}
         self.interpreters: list[Interpreter] = []
         self.contexts: list[dict[str, Any]] = []
         self.navigation: list[Navigation] = []
@@ -126,7 +131,7 @@ class SismicController:
             nav = Navigation.from_parameters(ctx, used=self.model.navigation_used, source=self.model.source)
             ctx.update(nav.functions())
             ctx.update(zeros)
-            interp.execute_once()  # initialisation: enter the initial configuration
+            self._execute(interp, len(self.interpreters), 0.0)  # initialisation: the initial configuration
             self.interpreters.append(interp)
             self.contexts.append(ctx)
             self.navigation.append(nav)
@@ -148,13 +153,13 @@ class SismicController:
         rows = inputs[self._fields].tolist() if self._fields else [()] * self.n
         names = self._fields
         for i in range(self.n):
-            if not active[i]:
+            if not active[i] or i in self.violations:
                 continue
             interp = self.interpreters[i]
             ctx = self.contexts[i]
             ctx.update(zip(names, rows[i], strict=True))
             interp.clock._time = now  # SimulatedClock: monotonic by construction here
-            macro = interp.execute_once()
+            macro = self._execute(interp, i, now)
             if macro is None:
                 self._fired[i] = ""
                 continue
@@ -185,6 +190,22 @@ class SismicController:
         return list(self._fired)
 
     # -- helpers ---------------------------------------------------------------------------------
+    def _execute(self, interp: Interpreter, i: int, now: float) -> Any:
+        """One sismic macro step of robot ``i``. A violated contract is recorded in :attr:`violations`
+        (state or transition, time, condition) and ends nothing else; chart code that fails at run
+        time (``x = 1 / n`` with ``n == 0``) is a :class:`SimulationError` naming the time and the code."""
+        try:
+            return interp.execute_once()
+        except ContractError as exc:
+            self.violations[i] = describe_violation(exc, now)
+            return None
+        except CodeEvaluationError as exc:
+            active = "+".join(sorted(self.statechart.leaf_for(list(interp._configuration)))) or "-"
+            raise SimulationError(
+                f"chart code failed at t = {now:.3f} s (robot {i}, active: {active}): {exc}",
+                file=self.model.source,
+            ) from None
+
     def _read_outputs(self, i: int) -> None:
         ctx = self.contexts[i]
         self._left[i] = int(ctx.get("leftWheelSpeed", 0))
@@ -201,3 +222,15 @@ class SismicController:
     def context(self, i: int) -> Mapping[str, Any]:
         """Robot ``i``'s sismic context (variables, parameters, last inputs) for inspection."""
         return self.contexts[i]
+
+
+def describe_violation(exc: ContractError, now: float) -> str:
+    """``invariant 'x >= 0' of state Drive violated at t = 1.230 s`` for a sismic ContractError."""
+    kind = {"PreconditionError": "precondition", "PostconditionError": "postcondition",
+            "InvariantError": "invariant"}.get(type(exc).__name__, "contract")
+    obj = exc.obj
+    if isinstance(obj, Transition):
+        where = f"transition {obj.source}->{obj.target or ''}"
+    else:
+        where = f"state {getattr(obj, 'name', obj)}"
+    return f"{kind} {exc.condition!r} of {where} violated at t = {now:.3f} s"

@@ -26,6 +26,10 @@ from sim.scene import compile_scene
 from sim.trace import Recorder, Trace
 from sim.world.model import StartPose, World
 
+#: outcome of a run whose controller violated one of the chart's contracts (``run --contracts``); the
+#: referee ends it as ``error``, the mission records what happened (issue 12 item 4)
+CONTRACT_VIOLATION = "contract_violation"
+
 
 @dataclass
 class MissionResult:
@@ -80,6 +84,10 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     # recording needs every tick in Python, so it takes the plain path
     closed_loop = getattr(controller, "step_closed_loop", None) if recorder is None else None
     interrupted = False
+    #: robot → violated contract (SismicController with contracts on): that run ends as contract_violation
+    found = getattr(controller, "violations", None)
+    violations: dict[int, str] = found if isinstance(found, dict) else {}
+    violated: set[int] = set()
     while sim.running:
         if stop is not None and stop():
             interrupted = True
@@ -90,6 +98,10 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
             else:
                 left, right = controller.step(sim.inputs, sim.active)
                 phases = controller.phases()
+                if violations and len(violations) > len(violated):  # a sismic contract failed
+                    new = [i for i in violations if i not in violated]
+                    violated.update(new)
+                    sim.abort(np.isin(np.arange(len(seeds)), new), ERROR)
                 if recorder is not None:
                     recorder.append(sim.time, sim.world_pose(), sim.inputs, left, right, phases,
                                     controller.states(), controller.fired(), sim.active)
@@ -108,6 +120,8 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     for i, seed in enumerate(seeds):
         st = sim.state[i]
         outcome = outcome_name(int(st[S_OUT]))
+        if i in violated:
+            outcome = CONTRACT_VIOLATION
         end = sim.tick if outcome == "running" else int(st[S_ENDT])  # "running": interrupted
         trace = None
         if recorder is not None:
@@ -122,7 +136,8 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
             mission_time=float(end * config.dt), collisions=int(st[S_COLL]),
             distance=float(st[S_DIST]),
             ticks=end, trace=trace,
-            detail=detail if outcome == "error" else "interrupted" if interrupted else ""))
+            detail=violations[i] if i in violated else detail if outcome == "error"
+            else "interrupted" if interrupted else ""))
     return results
 
 

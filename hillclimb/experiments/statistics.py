@@ -20,7 +20,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import stats
 
-OUTCOMES = ("success", "false_hill", "climb_failed", "fell", "timeout", "stuck", "error")
+OUTCOMES = (
+    "success", "false_hill", "climb_failed", "fell", "timeout", "stuck", "error", "contract_violation"
+)
 
 
 def wilson_interval(successes: int, n: int, *, confidence: float = 0.95) -> tuple[float, float]:
