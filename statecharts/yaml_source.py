@@ -35,7 +35,7 @@ CONTRACT_KEYS = ("before", "after", "always")
 MAX_CHART_BYTES = 1_000_000
 #: deepest nesting of YAML mappings/sequences in one file (a state level takes two: ``states:`` + item);
 #: ruamel.yaml's composer is recursive, so without it a deep file is a RecursionError.
-MAX_YAML_DEPTH = 100
+MAX_YAML_DEPTH = 64
 #: most aliases (``*name``) in one file: an alias of an alias of ... is a YAML "billion laughs".
 MAX_YAML_ALIASES = 100
 #: the only tags a chart may carry: YAML's core schema (``!!python/...`` and local ``!tags`` are refused).
@@ -45,7 +45,7 @@ CORE_TAGS = frozenset(
 #: most states of a composed chart (includes counted) and deepest state nesting; the thesis controller
 #: has 33 states, 4 levels deep.
 MAX_STATES = 1000
-MAX_STATE_DEPTH = 32
+MAX_STATE_DEPTH = 24
 #: longest state/event/chart name (characters): names become C string literals, and C99 compilers need
 #: only support 4095 characters in one (a transition label joins two names).
 MAX_NAME_CHARS = 200
