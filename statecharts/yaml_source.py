@@ -2,11 +2,11 @@
 
 Helpers of :mod:`statecharts.loader`; every malformed piece is one :class:`ChartError`.
 
-The YAML-level limits of issue 12 (items 4 and 7) live here, each in its own function: the size and
-nesting of one file and the tags it may use (:func:`check_yaml_events`, before anything is built), the
-size and nesting of the code in it (:func:`check_code_sizes`), include names (:func:`include_path`) and
-the number and nesting of states of the composed chart (:func:`check_state_limits`). The README's
-"Limits" section lists them.
+The YAML-level limits of issue 12 (items 4 and 7) live here, each in its own function: the size,
+nesting, aliases, tags, text and code of one file (:func:`read_yaml`, :func:`check_tree`, before
+anything is built), names (:func:`check_name`), include names (:func:`include_path`) and the number
+and nesting of states of the composed chart (:func:`check_state_limits`). The README's "Limits"
+section lists them.
 """
 
 from __future__ import annotations
@@ -16,14 +16,8 @@ import unicodedata
 from pathlib import Path
 
 from ruamel.yaml import YAML
-from ruamel.yaml.comments import CommentedMap, CommentedSeq
+from ruamel.yaml.comments import CommentedMap, CommentedSeq, TaggedScalar
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
-from ruamel.yaml.events import (
-    AliasEvent,
-    CollectionEndEvent,
-    CollectionStartEvent,
-    Event,
-)
 from ruamel.yaml.scalarstring import FoldedScalarString, LiteralScalarString
 
 from hillclimb.errors import ChartError
@@ -63,7 +57,7 @@ def read_yaml(path: Path) -> object:
     """Round-trip-parse ``path`` (line numbers kept); :class:`ChartError` with the line on bad YAML.
 
     The file must be UTF-8 text of at most :data:`MAX_CHART_BYTES`, within the limits of
-    :func:`check_yaml_events` and :func:`check_code_sizes`.
+    :func:`check_tree`.
     """
     try:
         with path.open("rb") as stream:
@@ -80,7 +74,8 @@ def read_yaml(path: Path) -> object:
             f"not a UTF-8 text file (byte 0x{raw[exc.start]:02x} at offset {exc.start})", file=path, line=at
         ) from None
     try:
-        check_yaml_events(YAML(typ="rt").parse(text), path)
+        # the round-trip loader constructs no Python object from a tag (it keeps it on the node for
+        # check_tree) and shares aliased nodes instead of copying them
         data = YAML(typ="rt").load(text)
     except MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -88,40 +83,77 @@ def read_yaml(path: Path) -> object:
         raise ChartError(f"invalid YAML: {exc.problem or exc.context}", file=path, line=line) from None
     except YAMLError as exc:
         raise ChartError(f"invalid YAML: {exc}", file=path) from None
-    except RecursionError:  # a backstop: check_yaml_events bounds the nesting first
-        raise ChartError("YAML nested too deeply to parse", file=path) from None
-    check_code_sizes(data, path)
+    except RecursionError:  # ruamel.yaml composes recursively: a few hundred levels exhaust the stack
+        raise ChartError(f"YAML nested deeper than {MAX_YAML_DEPTH} mappings/sequences", file=path) from None
+    check_tree(data, path)
     return data
 
 
-def check_yaml_events(events: object, path: Path) -> None:
-    """Refuse, from the parser's event stream (iterative, so before any recursion), YAML nested deeper
-    than :data:`MAX_YAML_DEPTH`, more than :data:`MAX_YAML_ALIASES` aliases, and any tag outside
-    :data:`CORE_TAGS` (``!!python/name:...`` would otherwise reach the loader as an object)."""
-    depth = aliases = 0
-    for event in events:  # type: ignore[attr-defined]
-        assert isinstance(event, Event)
-        line: int | None = event.start_mark.line + 1 if event.start_mark is not None else None
-        tag = getattr(event, "tag", None)
-        if tag is not None and str(tag) not in CORE_TAGS:
-            shown = str(tag).replace("tag:yaml.org,2002:", "!!")
-            raise ChartError(
-                f"YAML tag {shown[:80]!r} is not allowed in a chart (only plain YAML values)",
-                file=path,
-                line=line,
-            )
-        if isinstance(event, CollectionStartEvent):
-            depth += 1
-            if depth > MAX_YAML_DEPTH:
-                raise ChartError(
-                    f"YAML nested deeper than {MAX_YAML_DEPTH} mappings/sequences", file=path, line=line
-                )
-        elif isinstance(event, CollectionEndEvent):
-            depth -= 1
-        elif isinstance(event, AliasEvent):
+def _tag(node: object) -> str | None:
+    tag = getattr(node, "tag", None)
+    value = getattr(tag, "value", tag)
+    return None if value is None else str(value)
+
+
+def check_tree(data: object, path: Path) -> None:
+    """Walk a loaded chart once, iteratively, and refuse (naming the line): nesting deeper than
+    :data:`MAX_YAML_DEPTH`, more than :data:`MAX_YAML_ALIASES` aliases, any tag outside
+    :data:`CORE_TAGS` (``!!python/name:…`` never reaches the loader as an object), text with a control
+    character (NUL, escape, …: sismic re-reads the chart as YAML, which refuses them), and code (values
+    of :data:`CODE_KEYS`) longer than :data:`MAX_CODE_CHARS` or nested deeper than
+    :data:`MAX_CODE_DEPTH`. Syntax errors in code are left to the chart checker."""
+    seen: set[int] = set()
+    aliases = 0
+    stack: list[tuple[object, int, int]] = [(data, 1, 1)]
+    while stack:
+        node, depth, line = stack.pop()
+        if id(node) in seen:  # an alias shares its node: count it, walk the node once
             aliases += 1
             if aliases > MAX_YAML_ALIASES:
                 raise ChartError(f"more than {MAX_YAML_ALIASES} YAML aliases", file=path, line=line)
+            continue
+        seen.add(id(node))
+        if depth > MAX_YAML_DEPTH:
+            raise ChartError(
+                f"YAML nested deeper than {MAX_YAML_DEPTH} mappings/sequences", file=path, line=line
+            )
+        _check_scalar(node, None, path, line)  # the collection's own tag
+        if isinstance(node, CommentedSeq):
+            items = [(item, node.lc.item(i)[0] + 1, None) for i, item in enumerate(node)]
+        elif isinstance(node, CommentedMap):
+            items = []
+            for key, value in node.items():
+                _check_scalar(key, None, path, yaml_line(node, key))
+                items.append((value, yaml_line(node, key, value=True), key))
+        else:
+            continue
+        for value, at, key in items:
+            if isinstance(value, (CommentedMap, CommentedSeq)):
+                stack.append((value, depth + 1, at))
+            else:
+                _check_scalar(value, key, path, at)
+
+
+def _check_scalar(value: object, key: object, path: Path, line: int) -> None:
+    tag = _tag(value)
+    if tag is not None and tag not in CORE_TAGS:
+        shown = tag.replace("tag:yaml.org,2002:", "!!")
+        raise ChartError(
+            f"YAML tag {shown[:80]!r} is not allowed in a chart (only plain YAML values)",
+            file=path,
+            line=line,
+        )
+    if isinstance(value, (CommentedMap, CommentedSeq)):
+        return
+    text = str(value) if isinstance(value, (str, TaggedScalar)) else None
+    if text is None:
+        return
+    # only a "\0"-style escape gets here; the YAML reader refuses raw control characters
+    bad = next((c for c in text if _is_control(c)), None)
+    if bad is not None:
+        raise ChartError(f"text contains the control character U+{ord(bad):04X}", file=path, line=line)
+    if isinstance(key, str) and key in CODE_KEYS:
+        _check_code(text, path, line, key)
 
 
 def _code_depth(tree: ast.AST) -> int:
@@ -132,39 +164,6 @@ def _code_depth(tree: ast.AST) -> int:
         deepest = max(deepest, depth)
         stack.extend((child, depth + 1) for child in ast.iter_child_nodes(node))
     return deepest
-
-
-def check_code_sizes(data: object, path: Path) -> None:
-    """Refuse code (values of :data:`CODE_KEYS`) longer than :data:`MAX_CODE_CHARS` or nested deeper
-    than :data:`MAX_CODE_DEPTH`, and any text with a control character (NUL, escape, ...; sismic
-    re-reads the chart as YAML, which refuses them), naming the line. Syntax errors are left to the
-    chart checker."""
-    seen: set[int] = set()
-    stack = [data]
-    while stack:
-        node = stack.pop()
-        if id(node) in seen:  # an alias shares its node: walk it once
-            continue
-        seen.add(id(node))
-        if isinstance(node, CommentedSeq):
-            stack.extend(node)
-        elif isinstance(node, CommentedMap):
-            for key, value in node.items():
-                if isinstance(value, (CommentedMap, CommentedSeq)):
-                    stack.append(value)
-                    continue
-                line = yaml_line(node, key, value=True)
-                for text in (key, value):
-                    # only a "\0"-style escape gets here; the YAML reader refuses raw control characters
-                    bad = next((c for c in text if _is_control(c)), None) if isinstance(text, str) else None
-                    if bad is not None:
-                        raise ChartError(
-                            f"{key!s:.40}: text contains the control character U+{ord(bad):04X}",
-                            file=path,
-                            line=line,
-                        )
-                if isinstance(key, str) and key in CODE_KEYS and value is not None:
-                    _check_code(str(value), path, line, key)
 
 
 def _is_control(ch: str) -> bool:
