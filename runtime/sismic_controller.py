@@ -97,7 +97,9 @@ class SismicController:
     :param chart: chart YAML (default :data:`DEFAULT_CHART`).
     :param params: ``--param`` overrides ``{NAME: VALUE-string}``.
     :param contracts: check sismic contracts (``Interpreter(ignore_contract=not contracts)``); a
-        violated contract raises sismic's ``ContractError``.
+        violated contract raises sismic's ``ContractError`` from :meth:`step`, or, after
+        :meth:`record_violations` (what :func:`sim.mission.run_missions` calls), is recorded in
+        :attr:`violations` and stops only that robot.
     :param seed: accepted for the common controller signature; the chart is deterministic.
     :param period_s: control period, s (sismic's clock advances by it each step, for ``after``/``idle``).
     :param climb_state: state whose activity means the climb phase (chart convention 6).
@@ -121,6 +123,8 @@ class SismicController:
         #: robot → description of the contract it violated (issue 12 item 4); that robot is not stepped
         #: again, and :func:`sim.mission.run_missions` ends its run as ``contract_violation``
         self.violations: dict[int, str] = {}
+        self._record = False
+        self._initial_errors: list[ContractError] = []  # raised by the first step() unless recording
         self.interpreters: list[Interpreter] = []
         self.contexts: list[dict[str, Any]] = []
         self.navigation: list[Navigation] = []
@@ -153,6 +157,8 @@ class SismicController:
         rows = inputs[self._fields].tolist() if self._fields else [()] * self.n
         names = self._fields
         for i in range(self.n):
+            if self._initial_errors and not self._record:
+                raise self._initial_errors[0]
             if not active[i] or i in self.violations:
                 continue
             interp = self.interpreters[i]
@@ -189,14 +195,25 @@ class SismicController:
         """Transitions of the last macro step per robot, ``source->target`` joined by ``;``."""
         return list(self._fired)
 
+    def record_violations(self) -> None:
+        """From now on a violated contract is recorded in :attr:`violations` (that robot is no longer
+        stepped) instead of raised: the mission runner's way to make it the run's outcome."""
+        self._record = True
+
     # -- helpers ---------------------------------------------------------------------------------
     def _execute(self, interp: Interpreter, i: int, now: float) -> Any:
-        """One sismic macro step of robot ``i``. A violated contract is recorded in :attr:`violations`
-        (state or transition, time, condition) and ends nothing else; chart code that fails at run
-        time (``x = 1 / n`` with ``n == 0``) is a :class:`SimulationError` naming the time and the code."""
+        """One sismic macro step of robot ``i``. A violated contract is raised, or (recording, and
+        always during initialisation) recorded in :attr:`violations` with state or transition, time
+        and condition; chart code that fails at run time (``x = 1 / n`` with ``n == 0``) is a
+        :class:`SimulationError` naming the time, the active states and the code."""
         try:
             return interp.execute_once()
         except ContractError as exc:
+            initialising = len(self.interpreters) < self.n
+            if not (self._record or initialising):
+                raise
+            if initialising:
+                self._initial_errors.append(exc)
             self.violations[i] = describe_violation(exc, now)
             return None
         except CodeEvaluationError as exc:

@@ -85,6 +85,9 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     closed_loop = getattr(controller, "step_closed_loop", None) if recorder is None else None
     interrupted = False
     #: robot → violated contract (SismicController with contracts on): that run ends as contract_violation
+    record_violations = getattr(controller, "record_violations", None)  # optional, like reseed()
+    if callable(record_violations):
+        record_violations()
     found = getattr(controller, "violations", None)
     violations: dict[int, str] = found if isinstance(found, dict) else {}
     violated: set[int] = set()

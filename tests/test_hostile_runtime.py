@@ -54,3 +54,25 @@ def test_run_cli_reports_the_violation(capsys: pytest.CaptureFixture[str]) -> No
     assert main(["run", "--chart", str(VIOLATION), "--contracts", "--max-time", "20"]) == 0
     out = capsys.readouterr().out
     assert "outcome: contract_violation" in out and "invariant 'n < 2' of state A violated" in out
+
+
+def test_a_contract_violated_by_the_initial_step(tmp_path: Path) -> None:
+    """Violated while the controller is built: raised by the first step (sismic's behaviour), or the
+    outcome of the run at t = 0 when the mission runner records violations."""
+    from sismic.exceptions import InvariantError
+
+    chart = tmp_path / "initial.yaml"
+    chart.write_text(VIOLATION.read_text().replace("on entry: n = n + 1", "on entry: n = n + 5"))
+    with pytest.raises(InvariantError):
+        SismicController(1, chart=chart, contracts=True).step(*_one_tick())
+    (r,) = run_missions(load_world("nhc1"), SismicController(1, chart=chart, contracts=True), seeds=[1],
+                        max_time=5.0)
+    assert r.outcome == CONTRACT_VIOLATION and r.detail.endswith("violated at t = 0.000 s")
+
+
+def _one_tick() -> tuple[object, object]:
+    import numpy as np
+
+    from sim.interface import empty_inputs
+
+    return empty_inputs(1), np.ones(1, dtype=bool)
