@@ -202,3 +202,61 @@ def test_hostile_world_files_are_one_clear_error(tmp_path: Path, case: str) -> N
         load_world_file(path)
     assert err.value.location.file == str(path)
     assert not canary.exists()
+
+
+def _world_mutants(n: int, seed: int) -> list[tuple[str, str]]:
+    """Seeded text mutants of the built-in world files: a line dropped or duplicated, a truncation, a
+    number replaced by a hostile one."""
+    rng = random.Random(seed)
+    files = sorted(WORLDS.glob("*.yaml"))
+    hostile = ["1e400", "-1e400", ".nan", ".inf", "1e30", "-1e30", "0", "-1", "1e-320", "x", "[]", "9" * 400]
+    number = re.compile(r"(?<![\w.])-?\d+\.\d+(?![\w.])")
+    out = []
+    for k in range(n):
+        src = files[k % len(files)]
+        text = src.read_text()
+        lines = text.splitlines(keepends=True)
+        i = rng.randrange(len(lines))
+        kind = k % 4
+        if kind == 0:
+            new = "".join(lines[:i] + lines[i + 1 :])
+        elif kind == 1:
+            new = "".join(lines[:i] + [lines[i]] + lines[i:])
+        elif kind == 2:
+            new = text[: rng.randrange(len(text))]
+        else:
+            spans = [m.span() for m in number.finditer(text)]
+            a, b = spans[rng.randrange(len(spans))]
+            new = text[:a] + rng.choice(hostile) + text[b:]
+        out.append((f"mutant {k} of {src.name}", new))
+    return out
+
+
+def test_mutated_world_files_load_and_simulate_or_fail_cleanly(tmp_path: Path) -> None:
+    """60 seeded mutants of the built-in worlds: each loads and runs a 2 s bounce mission, or is one
+    WorldError/SimulationError naming the file — never another exception."""
+    from hillclimb.errors import SimulationError
+    from sim.controllers import create_controller
+    from sim.mission import run_missions
+
+    loaded = refused = 0
+    for label, text in _world_mutants(60, seed=12):
+        path = tmp_path / "world.yaml"
+        path.write_text(text)
+        try:
+            world = load_world_file(path)
+        except WorldError as exc:
+            assert exc.location.file == str(path), f"{label}: {exc}"
+            refused += 1
+            continue
+        try:
+            (result,) = run_missions(world, create_controller("bounce", n=1), seeds=[1], max_time=2.0)
+        except SimulationError as exc:  # a world the simulator refuses, with its reason
+            refused += 1
+            assert str(exc), label
+            continue
+        assert result.outcome in ("running", "timeout", "fell", "stuck", "error", "success", "false_hill",
+                                  "climb_failed"), label
+        assert result.outcome != "error", f"{label}: {result.detail}"
+        loaded += 1
+    assert loaded >= 10 and refused >= 10 and loaded + refused == 60

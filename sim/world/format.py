@@ -256,7 +256,10 @@ def _num(data: Any, path: list[str | int], file: str | None) -> float:
     node: Any = data
     for key in path:
         node = node[key]
-    value = float(node)
+    try:
+        value = float(node)
+    except OverflowError:  # an integer of 400 digits (issue 12: huge numbers are one clear error)
+        value = math.inf
     if not math.isfinite(value):
         raise _fail(f"expected a finite number, found {node!r}", data, path, file)
     return value
