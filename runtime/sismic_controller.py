@@ -28,9 +28,11 @@ from typing import Any
 
 import numpy as np
 from sismic.code import PythonEvaluator
+from sismic.exceptions import CodeEvaluationError, ContractError
 from sismic.interpreter import Interpreter
 from sismic.model import Event, Transition
 
+from hillclimb.errors import SimulationError
 from runtime.navigation import Navigation
 from sim.interface import INPUTS_DTYPE, PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH
 from statecharts.loader import load_chart
@@ -95,7 +97,9 @@ class SismicController:
     :param chart: chart YAML (default :data:`DEFAULT_CHART`).
     :param params: ``--param`` overrides ``{NAME: VALUE-string}``.
     :param contracts: check sismic contracts (``Interpreter(ignore_contract=not contracts)``); a
-        violated contract raises sismic's ``ContractError``.
+        violated contract raises sismic's ``ContractError`` from :meth:`step`, or, after
+        :meth:`record_violations` (what :func:`sim.mission.run_missions` calls), is recorded in
+        :attr:`violations` and stops only that robot.
     :param seed: accepted for the common controller signature; the chart is deterministic.
     :param period_s: control period, s (sismic's clock advances by it each step, for ``after``/``idle``).
     :param climb_state: state whose activity means the climb phase (chart convention 6).
@@ -116,6 +120,11 @@ class SismicController:
         self._climb, self._done = climb_state, done_state
         self._fields = [f for f in INPUTS_DTYPE.names or () if f in self.model.inputs_used]
         zeros = dict.fromkeys(INPUTS_DTYPE.names or (), 0)
+        #: robot → description of the contract it violated (issue 12 item 4); that robot is not stepped
+        #: again, and :func:`sim.mission.run_missions` ends its run as ``contract_violation``
+        self.violations: dict[int, str] = {}
+        self._record = False
+        self._initial_errors: list[ContractError] = []  # raised by the first step() unless recording
         self.interpreters: list[Interpreter] = []
         self.contexts: list[dict[str, Any]] = []
         self.navigation: list[Navigation] = []
@@ -126,7 +135,7 @@ class SismicController:
             nav = Navigation.from_parameters(ctx, used=self.model.navigation_used, source=self.model.source)
             ctx.update(nav.functions())
             ctx.update(zeros)
-            interp.execute_once()  # initialisation: enter the initial configuration
+            self._execute(interp, len(self.interpreters), 0.0)  # initialisation: the initial configuration
             self.interpreters.append(interp)
             self.contexts.append(ctx)
             self.navigation.append(nav)
@@ -148,13 +157,15 @@ class SismicController:
         rows = inputs[self._fields].tolist() if self._fields else [()] * self.n
         names = self._fields
         for i in range(self.n):
-            if not active[i]:
+            if self._initial_errors and not self._record:
+                raise self._initial_errors[0]
+            if not active[i] or i in self.violations:
                 continue
             interp = self.interpreters[i]
             ctx = self.contexts[i]
             ctx.update(zip(names, rows[i], strict=True))
             interp.clock._time = now  # SimulatedClock: monotonic by construction here
-            macro = interp.execute_once()
+            macro = self._execute(interp, i, now)
             if macro is None:
                 self._fired[i] = ""
                 continue
@@ -184,7 +195,34 @@ class SismicController:
         """Transitions of the last macro step per robot, ``source->target`` joined by ``;``."""
         return list(self._fired)
 
+    def record_violations(self) -> None:
+        """From now on a violated contract is recorded in :attr:`violations` (that robot is no longer
+        stepped) instead of raised: the mission runner's way to make it the run's outcome."""
+        self._record = True
+
     # -- helpers ---------------------------------------------------------------------------------
+    def _execute(self, interp: Interpreter, i: int, now: float) -> Any:
+        """One sismic macro step of robot ``i``. A violated contract is raised, or (recording, and
+        always during initialisation) recorded in :attr:`violations` with state or transition, time
+        and condition; chart code that fails at run time (``x = 1 / n`` with ``n == 0``) is a
+        :class:`SimulationError` naming the time, the active states and the code."""
+        try:
+            return interp.execute_once()
+        except ContractError as exc:
+            initialising = len(self.interpreters) < self.n
+            if not (self._record or initialising):
+                raise
+            if initialising:
+                self._initial_errors.append(exc)
+            self.violations[i] = describe_violation(exc, now)
+            return None
+        except CodeEvaluationError as exc:
+            active = "+".join(sorted(self.statechart.leaf_for(list(interp._configuration)))) or "-"
+            raise SimulationError(
+                f"chart code failed at t = {now:.3f} s (robot {i}, active: {active}): {exc}",
+                file=self.model.source,
+            ) from None
+
     def _read_outputs(self, i: int) -> None:
         ctx = self.contexts[i]
         self._left[i] = int(ctx.get("leftWheelSpeed", 0))
@@ -201,3 +239,15 @@ class SismicController:
     def context(self, i: int) -> Mapping[str, Any]:
         """Robot ``i``'s sismic context (variables, parameters, last inputs) for inspection."""
         return self.contexts[i]
+
+
+def describe_violation(exc: ContractError, now: float) -> str:
+    """``invariant 'x >= 0' of state Drive violated at t = 1.230 s`` for a sismic ContractError."""
+    kind = {"PreconditionError": "precondition", "PostconditionError": "postcondition",
+            "InvariantError": "invariant"}.get(type(exc).__name__, "contract")
+    obj = exc.obj
+    if isinstance(obj, Transition):
+        where = f"transition {obj.source}->{obj.target or ''}"
+    else:
+        where = f"state {getattr(obj, 'name', obj)}"
+    return f"{kind} {exc.condition!r} of {where} violated at t = {now:.3f} s"

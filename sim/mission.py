@@ -26,6 +26,10 @@ from sim.scene import compile_scene
 from sim.trace import Recorder, Trace
 from sim.world.model import StartPose, World
 
+#: outcome of a run whose controller violated one of the chart's contracts (``run --contracts``); the
+#: referee ends it as ``error``, the mission records what happened (issue 12 item 4)
+CONTRACT_VIOLATION = "contract_violation"
+
 
 @dataclass
 class MissionResult:
@@ -52,10 +56,14 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
                  config: SimConfig | None = None,
                  faults: FaultProfile | str = "clean", max_time: float = 3600.0,
                  start_poses: Sequence[StartPose] | None = None, record: bool = False,
-                 progress: Callable[[float], None] | None = None) -> list[MissionResult]:
+                 progress: Callable[[float], None] | None = None,
+                 stop: Callable[[], bool] | None = None) -> list[MissionResult]:
     """Run ``len(seeds)`` missions in lockstep, robot ``i`` controlled by ``controller``'s robot ``i``.
 
     :param progress: called now and then with the fraction of ``max_time`` simulated.
+    :param stop: asked before every tick (e.g. "was SIGINT received?"); when it answers true the
+        missions end where they are: outcome ``running``, detail ``interrupted``, and the traces hold
+        every tick simulated so far with ``interrupted: true`` in their metadata (issue 12 item 8).
     """
     seeds = [int(s) for s in seeds]
     if getattr(controller, "n", None) != len(seeds):
@@ -75,13 +83,28 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     # a controller that can run inside the simulator's loop (the C core) does many ticks per call;
     # recording needs every tick in Python, so it takes the plain path
     closed_loop = getattr(controller, "step_closed_loop", None) if recorder is None else None
+    interrupted = False
+    #: robot → violated contract (SismicController with contracts on): that run ends as contract_violation
+    record_violations = getattr(controller, "record_violations", None)  # optional, like reseed()
+    if callable(record_violations):
+        record_violations()
+    found = getattr(controller, "violations", None)
+    violations: dict[int, str] = found if isinstance(found, dict) else {}
+    violated: set[int] = set()
     while sim.running:
+        if stop is not None and stop():
+            interrupted = True
+            break
         try:
             if closed_loop is not None:
                 closed_loop(sim)
             else:
                 left, right = controller.step(sim.inputs, sim.active)
                 phases = controller.phases()
+                if violations and len(violations) > len(violated):  # a sismic contract failed
+                    new = [i for i in violations if i not in violated]
+                    violated.update(new)
+                    sim.abort(np.isin(np.arange(len(seeds)), new), ERROR)
                 if recorder is not None:
                     recorder.append(sim.time, sim.world_pose(), sim.inputs, left, right, phases,
                                     controller.states(), controller.fired(), sim.active)
@@ -100,18 +123,24 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
     for i, seed in enumerate(seeds):
         st = sim.state[i]
         outcome = outcome_name(int(st[S_OUT]))
+        if i in violated:
+            outcome = CONTRACT_VIOLATION
+        end = sim.tick if outcome == "running" else int(st[S_ENDT])  # "running": interrupted
         trace = None
         if recorder is not None:
             trace = recorder.trace(i, {
                 "world": world.name, "seed": seed, "controller": type(controller).__name__,
                 "params": getattr(controller, "params", None), "faults": profile.to_dict(),
-                "config": config.to_dict(), "outcome": outcome, "dt": config.dt})
+                "config": config.to_dict(), "outcome": outcome, "dt": config.dt,
+                "interrupted": interrupted})
         results.append(MissionResult(
             seed=seed, outcome=outcome,
             search_time=float(st[S_CLIMBT] * config.dt) if st[S_CLIMBT] >= 0 else None,
-            mission_time=float(st[S_ENDT] * config.dt), collisions=int(st[S_COLL]),
+            mission_time=float(end * config.dt), collisions=int(st[S_COLL]),
             distance=float(st[S_DIST]),
-            ticks=int(st[S_ENDT]), trace=trace, detail=detail if outcome == "error" else ""))
+            ticks=end, trace=trace,
+            detail=violations[i] if i in violated else detail if outcome == "error"
+            else "interrupted" if interrupted else ""))
     return results
 
 

@@ -153,6 +153,8 @@ def world_from_yaml(text: str, *, file: str | None = None) -> World:
         raise WorldError(f"YAML syntax error: {exc.problem or exc.context}", file=file, line=line) from None
     except YAMLError as exc:
         raise WorldError(f"YAML error: {exc}", file=file) from None
+    except RecursionError:  # ruamel.yaml composes recursively (issue 12: no traceback on any input)
+        raise WorldError("YAML nested too deeply to parse", file=file) from None
     if data is None:
         raise WorldError(f"world file is empty; expected a mapping with format: {FORMAT}", file=file, line=1)
     _validate(data, file)
@@ -254,7 +256,10 @@ def _num(data: Any, path: list[str | int], file: str | None) -> float:
     node: Any = data
     for key in path:
         node = node[key]
-    value = float(node)
+    try:
+        value = float(node)
+    except OverflowError:  # an integer of 400 digits (issue 12: huge numbers are one clear error)
+        value = math.inf
     if not math.isfinite(value):
         raise _fail(f"expected a finite number, found {node!r}", data, path, file)
     return value
