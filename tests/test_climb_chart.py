@@ -10,28 +10,30 @@ TILT = 0.19  # accelX on the ramp facing up: sin(11 deg)
 
 
 class Bench(ChartBench):
-    """One robot running ``climb.yaml`` (see ``tests/chart_bench.py``)."""
+    """One robot running ``climb.yaml`` (see ``tests/chart_bench.py``); by default without the search's
+    smoothing and settle angle, so scripted accelX values are compared as they are."""
 
     def __init__(self, **params: str) -> None:
-        super().__init__("climb.yaml", **params)
+        super().__init__("climb.yaml", **({"ACCEL_FILTER": "1.0", "SEARCH_SETTLE": "0.0"} | params))
 
 
 def search_up(b: Bench) -> None:
-    """Clockwise: accelX rises to 0.15 at netAngle -10 then falls; counter-clockwise: rises to 0.19 at +20."""
+    """Clockwise: accelX rises to 0.15 at netAngle -10 then falls; counter-clockwise: rises to 0.19 at +20.
+    A sweep ends once accelX is SEARCH_MARGIN (0.01 g) below its best."""
     assert b.wheels == (50, -50)  # Search Up Right turns clockwise
-    for angle, ax in ((0, 0.10), (-5, 0.13), (-10, 0.15)):
+    for angle, ax in ((0, 0.10), (-5, 0.13), (-10, 0.15), (-15, 0.145)):
         assert b.tick(netAngle=angle, accelX=ax) == "Search Up Right"
-    assert b.tick(netAngle=-15, accelX=0.14) == "Search Up Left"
+    assert b.tick(netAngle=-20, accelX=0.135) == "Search Up Left"
     assert b.wheels == (-50, 50)
-    for angle, ax in ((-10, 0.15), (0, 0.17), (20, 0.19)):
+    for angle, ax in ((-15, 0.15), (0, 0.17), (20, 0.19), (25, 0.185)):
         assert b.tick(netAngle=angle, accelX=ax) == "Search Up Left"
-    assert b.tick(netAngle=25, accelX=0.185) == "Turn Up"
+    assert b.tick(netAngle=30, accelX=0.175) == "Turn Up"
 
 
 def to_drive_up(b: Bench) -> None:
     search_up(b)
     assert b.ctx["up_angle"] == 20.0 and b.ctx["down_angle"] == -160.0
-    assert b.ctx["turn_sign"] == -1 and b.wheels == (50, -50)  # 5 deg back clockwise
+    assert b.ctx["turn_sign"] == -1 and b.wheels == (50, -50)  # 10 deg back clockwise
     assert b.tick(netAngle=22) == "Turn Up"
     assert b.tick(netAngle=21, accelX=TILT) == "Drive Up"
     assert b.wheels == (40, 40)
@@ -47,10 +49,41 @@ def test_search_up_keeps_the_larger_maximum() -> None:
 def test_search_up_right_max_wins_when_larger() -> None:
     b = Bench()
     b.tick(netAngle=0, accelX=0.19)
-    b.tick(netAngle=-3, accelX=0.18)  # -> Search Up Left
-    b.tick(netAngle=0, accelX=0.185)
-    assert b.tick(netAngle=3, accelX=0.17) == "Turn Up"
+    b.tick(netAngle=-3, accelX=0.18)
+    assert b.tick(netAngle=-6, accelX=0.17) == "Search Up Left"
+    for angle, ax in ((-3, 0.18), (0, 0.185), (3, 0.18)):
+        assert b.tick(netAngle=angle, accelX=ax) == "Search Up Left"
+    assert b.tick(netAngle=6, accelX=0.17) == "Turn Up"
     assert b.ctx["up_angle"] == 0.0
+
+
+def test_search_up_ignores_the_start_transient_and_smooths() -> None:
+    """Default settings (issue 9 item 1): a dip of accelX while the wheels spin up (the first
+    SEARCH_SETTLE = 6 degrees) and a one-sample dip of noise do not end the sweep."""
+    b = Bench(ACCEL_FILTER="0.25", SEARCH_SETTLE="6.0")
+    for angle, ax in ((0, 0.19), (0, 0.13), (-1, 0.14), (-3, 0.19), (-5, 0.19)):
+        assert b.tick(netAngle=angle, accelX=ax) == "Search Up Right"
+    assert b.ctx["best_r_ax"] == -10.0  # nothing counted while settling
+    for k in range(8):
+        assert b.tick(netAngle=-6 - k, accelX=0.19) == "Search Up Right"
+    assert b.ctx["best_r_angle"] <= -6
+    assert b.tick(netAngle=-14, accelX=0.17) == "Search Up Right"  # one low sample: smoothed 0.185
+    for k in range(3):
+        b.tick(netAngle=-15 - k, accelX=0.19)
+    assert b.ctl.states() == ["Search Up Right"]
+    ticks = 0
+    while b.tick(netAngle=-18 - ticks, accelX=0.17) == "Search Up Right":
+        ticks += 1
+    assert 2 <= ticks <= 4  # the smoothed value needs a few low samples to fall 0.01 below 0.19
+
+
+def test_search_up_ends_after_a_full_sweep_without_a_maximum() -> None:
+    b = Bench()
+    for k in range(1, 260):
+        state = b.tick(netAngle=int(((-2 * k + 180) % 360) - 180), accelX=0.0)
+        if state != "Search Up Right":
+            break
+    assert state == "Search Up Left" and 2 * k >= 400
 
 
 def test_drive_up_to_turn_down_at_the_top_edge() -> None:
@@ -70,7 +103,12 @@ def test_drive_down_to_done_when_the_tilt_is_gone() -> None:
     b.tick(cliffFrontLeft=1)
     b.tick(netAngle=-160, cliffFrontLeft=0)
     assert b.tick(accelX=-0.15) == "Drive Down"  # still tilted: 0.0225 >= 0.02
-    b.tick(accelX=0.0, accelY=0.0)
+    for _ in range(10):
+        assert b.tick(accelX=0.0, accelY=0.0) == "Drive Down"
+    assert b.tick(accelX=-0.15) == "Drive Down"  # tilted again: the count starts over
+    for _ in range(19):  # FLAT_TICKS = 20 untilted samples in a row
+        assert b.tick(accelX=0.0, accelY=0.0) == "Drive Down"
+    b.tick()
     assert b.ctl.fired() == ["Drive Down->Done"]
     assert b.wheels == (0, 0)
     assert b.ctl.phases().tolist() == [2]

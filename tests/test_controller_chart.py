@@ -10,8 +10,13 @@ from sim.interface import PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH
 Bench = ChartBench  # the default chart: the complete controller
 
 
+#: the climb's search compares raw samples and one untilted sample ends Drive Down, so scripted
+#: values act at once (test_climb_chart.py tests the smoothing, settle angle and sample count)
+RAW = {"ACCEL_FILTER": "1.0", "SEARCH_SETTLE": "0.0", "FLAT_TICKS": "1"}
+
+
 def started() -> Bench:
-    b = Bench()
+    b = Bench(**RAW)
     assert b.ctl.states() == ["Paused Ready"] and b.wheels == (0, 0)  # starts paused
     assert b.tick() == "Paused Ready"
     assert b.tick(play=1) == "Resuming" and b.wheels == (0, 0)
@@ -101,13 +106,15 @@ def test_search_to_climb_and_pause_in_search_up_keeps_the_phase() -> None:
 def test_whole_mission_to_done_and_pause_there() -> None:
     b = climbing()
     b.tick(accelX=0.10)
-    b.tick(accelX=0.10, netAngle=-2)  # not rising -> Search Up Left
-    b.tick(accelX=0.09, netAngle=0)  # -> Turn Up
+    b.tick(accelX=0.08, netAngle=-2)  # 0.01 below the best -> Search Up Left
+    b.tick(accelX=0.09, netAngle=0)
+    b.tick(accelX=0.07, netAngle=2)  # -> Turn Up
     assert b.ctl.states() == ["Turn Up"]
     b.tick(netAngle=-1)
     assert b.ctl.states() == ["Drive Up"]
     b.tick(cliffFrontLeft=1)
-    b.tick(cliffFrontLeft=0, netAngle=179)
+    assert b.ctx["turn_sign"] == -1  # from -1 to 180: clockwise
+    assert b.tick(cliffFrontLeft=0, netAngle=-170) == "Turn Down"
     assert b.tick(netAngle=-179) == "Drive Down"  # wrapped: within 1 deg of 180
     assert b.tick(accelX=0.0, accelY=0.0) == "Done"
     assert b.ctl.phases().tolist() == [PHASE_DONE] and b.wheels == (0, 0)

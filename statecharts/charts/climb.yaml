@@ -15,6 +15,11 @@ statechart:
     AVOID_TURN: int = 60  # deg turned away from an obstacle [1, 179] (thesis 3.3.2)
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     TURN_TOLERANCE: float = 1.0  # deg, a turn is done this close to its target [0.0, 45.0]
+    SEARCH_SETTLE: float = 6.0  # deg turned before accelX counts: the wheels' start transient [0.0, 90.0] (addition, docs/navigation.md)
+    SEARCH_MARGIN: float = 0.01  # g, a sweep ends when accelX fell this far below its best [0.0, 1.0] (thesis 3.3.3 "decreases"; addition: hysteresis)
+    SEARCH_MAX_SWEEP: float = 400.0  # deg, a sweep ends after this much turning (every heading seen) [1.0, 3600.0] (addition)
+    ACCEL_FILTER: float = 0.25  # weight of a new sample in the smoothed accelX of the search [0.01, 1.0] (addition)
+    FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (thesis 3.3.3; addition: not one sample)
     best_r_ax: float = -10.0  # g, largest accelX while searching clockwise (below any reading)
     best_r_angle: int = 0  # deg, netAngle where it was seen (thesis 3.3.1)
     best_l_ax: float = -10.0  # g, largest accelX while searching counter-clockwise
@@ -25,6 +30,10 @@ statechart:
     turn_sign: int = 1  # +1 turn CCW, -1 turn CW
     d0: int = 0  # mm, netDistance at the start of the current move
     a0: int = 0  # deg, netAngle at the start of the current turn
+    ax_f: float = 0.0  # g, accelX smoothed over the last ticks (exponential, ACCEL_FILTER) in the search
+    swept: float = 0.0  # deg, turned since the start of the current search sweep
+    a_last: int = 0  # deg, netAngle of the previous tick of the sweep
+    flat: int = 0  # consecutive untilted samples in Drive Down
   root state:
     name: Climb Machine
     initial: Search Up Right
@@ -33,43 +42,60 @@ statechart:
     states:
       - name: Search Up Right
         # thesis 3.3.3: "Turns clockwise and remembers the angle at which the greatest value is detected
-        # in the x variable of the accelerometer" (3.3.1)
+        # in the x variable of the accelerometer" (3.3.1). Addition (docs/navigation.md, issue 9): the
+        # maximum is that of accelX smoothed over a few ticks, counted only once the wheels have turned
+        # SEARCH_SETTLE degrees (their start transient reads as acceleration), and "decreases" means
+        # SEARCH_MARGIN below the best - a sample-to-sample test fired at once on noise and transients.
         on entry: |
           leftWheelSpeed = TURN_SPEED
           rightWheelSpeed = -TURN_SPEED
+          ax_f = accelX
+          swept = 0.0
+          a_last = netAngle
         transitions:
-          # remember the greatest accelX (thesis 3.3.1). 'not play': this fires every tick while accelX
-          # rises, and sismic is inner-first, so it must leave a pressed play button to the enclosing
-          # pause transition (controller.yaml).
-          - guard: accelX > best_r_ax and not play
-            action: |
-              best_r_ax = accelX
-              best_r_angle = netAngle
-          # thesis 3.3.3: "to Search Up L if the value of the x variable decreases" (not larger than the best)
+          # thesis 3.3.3: "to Search Up L if the value of the x variable decreases" (checked first; the
+          # smoothed value including this sample)
           - target: Search Up Left
-            guard: accelX <= best_r_ax
+            guard: ax_f + ACCEL_FILTER * (accelX - ax_f) < best_r_ax - SEARCH_MARGIN or swept >= SEARCH_MAX_SWEEP
+            priority: 1
+            action: best_l_ax = -10.0
+          # every tick: smooth accelX, count the turn, remember the greatest value (thesis 3.3.1).
+          # 'not play': sismic is inner-first, so it must leave a pressed play button to the enclosing
+          # pause transition (controller.yaml).
+          - guard: not play
             action: |
-              best_l_ax = accelX
-              best_l_angle = netAngle
+              ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
+              swept = swept + abs(wrap180(netAngle - a_last))
+              a_last = netAngle
+              if swept >= SEARCH_SETTLE and ax_f > best_r_ax:
+                  best_r_ax = ax_f
+                  best_r_angle = netAngle
       - name: Search Up Left
         # thesis 3.3.3: "Turns counterclockwise and remembers the angle at which the greatest value is
-        # detected in the x variable"
+        # detected in the x variable" (the same smoothing, settling and margin as Search Up Right)
         on entry: |
           leftWheelSpeed = -TURN_SPEED
           rightWheelSpeed = TURN_SPEED
+          swept = 0.0
+          a_last = netAngle
         transitions:
-          - guard: accelX > best_l_ax and not play
-            action: |
-              best_l_ax = accelX
-              best_l_angle = netAngle
           # thesis 3.3.3: "to Turn Up if the value of the x variable decreases"; 3.3.1: the up direction
           # is the one of the greater of the two maxima.
           - target: Turn Up
-            guard: accelX <= best_l_ax
+            guard: ax_f + ACCEL_FILTER * (accelX - ax_f) < best_l_ax - SEARCH_MARGIN or swept >= SEARCH_MAX_SWEEP
+            priority: 1
             action: |
               up_angle = wrap180(best_r_angle if best_r_ax >= best_l_ax else best_l_angle)
               down_angle = wrap180(up_angle + 180.0)
               turn_sign = turn_direction(up_angle, netAngle)
+          - guard: not play
+            action: |
+              ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
+              swept = swept + abs(wrap180(netAngle - a_last))
+              a_last = netAngle
+              if swept >= SEARCH_SETTLE and ax_f > best_l_ax:
+                  best_l_ax = ax_f
+                  best_l_angle = netAngle
       - name: Turn Up
         # thesis 3.3.3: "Turns clockwise toward the top of the hill" (here: the shorter way, turn_sign)
         on entry: |
@@ -119,21 +145,32 @@ statechart:
         on entry: |
           leftWheelSpeed = DRIVE_SPEED
           rightWheelSpeed = DRIVE_SPEED
+          flat = 0
         transitions:
-          # thesis 3.3.3: "to Done if the hill is no longer detected" (3.2.3 reversed; checked first)
+          # thesis 3.3.3: "to Done if the hill is no longer detected" (3.2.3 reversed; checked first).
+          # Addition (docs/navigation.md): for FLAT_TICKS samples in a row - one sample passed on the
+          # ramp while the wheels accelerated downhill (the specific force cancels part of the tilt).
           - target: Done
-            guard: not hill_detected(accelX, accelY)
-            priority: 2
+            guard: not hill_detected(accelX, accelY) and flat + 1 >= FLAT_TICKS
+            priority: 3
+          # count the consecutive untilted samples ('not play': leave a press to the pause, see above)
+          - guard: not play and not hill_detected(accelX, accelY)
+            priority: -1
+            action: flat = flat + 1
+          - guard: not play and flat > 0 and hill_detected(accelX, accelY)
+            priority: -1
+            action: flat = 0
           # thesis 3.3.3: "to Down Avoid Backup if any of the left bump, right bump, left cliff or right
           # cliff sensors have the value true"
           - target: Down Avoid Backup
             guard: bumpLeft or cliffLeft
-            priority: 1
+            priority: 2
             action: |
               avoid_sign = -1
               d0 = netDistance
           - target: Down Avoid Backup
             guard: bumpRight or cliffRight
+            priority: 1
             action: |
               avoid_sign = 1
               d0 = netDistance

@@ -46,14 +46,17 @@ statechart:
           - always: leftWheelSpeed == DRIVE_SPEED and rightWheelSpeed == DRIVE_SPEED
         transitions:
           # thesis 3.2.4 Drive: "to Bump Backup if one of the bump sensors has the value true"
-          # (checked before the wall sensor: a bump is certain contact). 3.2.1: mark the track on leaving.
+          # (checked before the wall sensor: a bump is certain contact). 3.2.1: mark the track on leaving,
+          # along the heading at the end of the move: the wheels brake after a Turn under their
+          # acceleration limit and the robot turns ~2 deg further than the heading at Turn's end
+          # (issue 9 item 8; docs/navigation.md).
           - target: Bump Backup
             guard: bumpLeft or bumpRight
             priority: 1
             action: |
-              mark_track(x, y, h0, abs(netDistance - d0))
-              x = advance_x(x, h0, abs(netDistance - d0))
-              y = advance_y(y, h0, abs(netDistance - d0))
+              mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
+              x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+              y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
               blocked = wrap180(netAngle)
               d0 = netDistance
               h0 = wrap180(netAngle)
@@ -61,9 +64,9 @@ statechart:
           - target: Test for Hill
             guard: wall
             action: |
-              mark_track(x, y, h0, abs(netDistance - d0))
-              x = advance_x(x, h0, abs(netDistance - d0))
-              y = advance_y(y, h0, abs(netDistance - d0))
+              mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
+              x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+              y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
               d0 = netDistance
               h0 = wrap180(netAngle)
       - name: Test for Hill
