@@ -95,6 +95,19 @@ def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: flo
     return contact, best, nbx, nby, px, py
 
 
+@njit(cache=True)
+def clear_of(px: float, py: float, segs: np.ndarray, lo: int, hi: int) -> bool:
+    """Whether the body disc at (px, py) overlaps none of the ``COLLIDE`` segments ``lo:hi`` (a
+    contact exactly at the radius, as :func:`resolve_xy` leaves it, counts as clear)."""
+    for k in range(lo, hi):
+        if (px + BODY_RADIUS < segs[k, 11] or px - BODY_RADIUS > segs[k, 12] or py + BODY_RADIUS < segs[k, 13]
+                or py - BODY_RADIUS > segs[k, 14]):
+            continue
+        if closest_k(px, py, segs, k)[2] < BODY_RADIUS - 1e-9:
+            return False
+    return True
+
+
 #: bounding-box culling margin of the ray cast, m, and the smallest |d × e| it is applied to: a hit
 #: needs the computed t ∈ [0, L] and s ∈ [0, 1]; for |d × e| ≥ RAY_CULL_DEN their rounding error
 #: (≈ 4 ε |w| |e| / |d × e|) is far below the margin for any world under a kilometre, so a segment

@@ -25,7 +25,7 @@ import numpy as np
 from numba import njit
 
 from hillclimb.errors import SimulationError
-from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, SimConfig
+from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP, SimConfig
 from sim.contacts import resolve_xy
 from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
@@ -70,8 +70,24 @@ from sim.kinematics import (
 from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WHEEL_TRACK
 from sim.scene import R_LEN, Scene, compile_scene
-from sim.sensors import CLIFF_F, CLIFF_L, sense
+from sim.sensors import CLIFF_F, CLIFF_L, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.world.model import StartPose, World
+
+
+@njit(cache=True)
+def wheels_on_ground(st: np.ndarray, ramps: np.ndarray, cfg: np.ndarray) -> tuple[bool, bool, bool]:
+    """Whether the left wheel, right wheel and caster touch ground: the ground below the contact point
+    is at most ``wheel_drop_depth`` down (the wheel's suspension travel; beyond it the wheel-drop
+    switch fires, :mod:`sim.sensors`)."""
+    surf = int(st[S_SURF])
+    if surf == 0:
+        return True, True, True
+    c, s = math.cos(st[S_H]), math.sin(st[S_H])
+    u, v, limit = st[S_U], st[S_V], cfg[C_WDROP]
+    left = drop_depth(surf, ramps, u + c * WHEEL_F[0] - s * WHEEL_L[0], v + s * WHEEL_F[0] + c * WHEEL_L[0])
+    right = drop_depth(surf, ramps, u + c * WHEEL_F[1] - s * WHEEL_L[1], v + s * WHEEL_F[1] + c * WHEEL_L[1])
+    caster = drop_depth(surf, ramps, u + c * WHEEL_F[2] - s * WHEEL_L[2], v + s * WHEEL_F[2] + c * WHEEL_L[2])
+    return left <= limit, right <= limit, caster <= limit
 
 
 @njit(cache=True)
@@ -112,7 +128,7 @@ def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: 
     pose = np.zeros((4, 3))
     for i in range(states.shape[0]):
         st = states[i]
-        change_surface(st, ramps, cfg[C_MAXSTEP])
+        change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2])
         _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses, 0)
         st[S_ANCX], st[S_ANCY], st[S_ANCZ], st[S_ANCT] = st[S_X], st[S_Y], st[S_Z], 0.0
 
@@ -147,6 +163,16 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             vl, sl = wheel_travel(st[S_VL], target_l, cfg[C_ACC], dt_s)
             vr, sr = wheel_travel(st[S_VR], target_r, cfg[C_ACC], dt_s)
             st[S_VL], st[S_VR] = vl, vr
+            # a drive wheel over a drop spins in the air: no traction (issue 9 item 5); the robot then
+            # pivots about that wheel's point, its body rim dragging on the edge. It does not tip while
+            # its centre is over ground: its support polygon is the wheels and caster on ground plus
+            # the drop edge where the body's underside (15 mm clearance) rests on it, so the centre
+            # leaves it exactly when it goes over the drop (change_surface: fell)
+            ground_l, ground_r, _ = wheels_on_ground(st, ramps, cfg)
+            if not ground_l:
+                sl = 0.0
+            if not ground_r:
+                sr = 0.0
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
@@ -173,7 +199,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 st[S_IMPL] = a * (-nx * s + ny * c)
             # a contact starts with a push into the obstacle and lasts while within the slop
             st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
-            if change_surface(st, ramps, cfg[C_MAXSTEP]):
+            if change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2]):
                 fell = True
                 break
         st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])

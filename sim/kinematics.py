@@ -8,8 +8,12 @@ Wheels follow their commands with a limited acceleration (``wheel_accel``); each
 a sub-step is integrated exactly (ramp, then constant speed), and the pose moves along the chord at
 the mid-step heading. A floor robot whose centre enters a ramp footprint (only possible across the
 low end: the raised edges are walls, see :mod:`sim.scene`) moves onto the ramp; a ramp robot whose
-centre goes below the line where the face emerges from the floor moves back onto the floor. The
-heading is carried over by projecting the forward vector onto the new plane.
+centre goes below the line where the face emerges from the floor moves back onto the floor — once its
+body there is clear of every floor wall (issue 9 item 3: near the low corners the ramp's raised side
+edges are floor walls, and placing the body across one made the next sub-step push it out by 3–9 cm).
+Until then, at most a body radius further, it stays on the face's extended plane, its height clamped
+to the floor (it straddles the foot). The heading is carried over by projecting the forward vector onto
+the new plane.
 
 All kernels are ``@njit(cache=True)`` and also run as plain Python (``NUMBA_DISABLE_JIT=1``).
 """
@@ -21,6 +25,8 @@ import math
 import numpy as np
 from numba import njit
 
+from sim.contacts import clear_of
+from sim.robot import BODY_RADIUS
 from sim.scene import R_ENTER, R_EU, R_EV, R_INV, R_LEN, R_N, R_ORIGIN, R_UENTRY, R_WID
 
 # state columns: pose, wheels, motion of the last tick, impact, odometry, referee
@@ -51,6 +57,7 @@ def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> tuple[float,
         out[1, k] = c * eu + s * ev
         out[2, k] = -s * eu + c * ev  # n × forward, since (e_u, e_v, n) is right-handed
         out[3, k] = nk
+    out[0, 2] = max(0.0, out[0, 2])  # straddling the foot (see change_surface): on the floor
     return c, s
 
 
@@ -100,8 +107,23 @@ def to_floor(state: np.ndarray, ramps: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float) -> bool:
-    """Apply floor↔ramp transitions; returns True when the centre is over a drop (the robot fell)."""
+def floor_clear(state: np.ndarray, ramps: np.ndarray, segs: np.ndarray, lo: int, hi: int) -> bool:
+    """Whether a ramp robot's body, placed on the floor below its centre, overlaps no floor wall
+    (``segs[lo:hi]``, the floor's ``COLLIDE`` rows), or is a body radius below the face's low end."""
+    ramp = ramps[int(state[S_SURF]) - 1]
+    if state[S_U] < ramp[R_UENTRY] - BODY_RADIUS:
+        return True
+    u, v = state[S_U], state[S_V]
+    x = ramp[R_ORIGIN] + u * ramp[R_EU] + v * ramp[R_EV]
+    y = ramp[R_ORIGIN + 1] + u * ramp[R_EU + 1] + v * ramp[R_EV + 1]
+    return clear_of(x, y, segs, lo, hi)
+
+
+@njit(cache=True)
+def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: np.ndarray, lo: int,
+                   hi: int) -> bool:
+    """Apply floor↔ramp transitions (``segs[lo:hi]``: the floor's ``COLLIDE`` rows, see
+    :func:`floor_clear`); returns True when the centre is over a drop (the robot fell)."""
     surf = int(state[S_SURF])
     if surf == 0:
         for r in range(ramps.shape[0]):
@@ -116,10 +138,12 @@ def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float) -> boo
     ramp = ramps[surf - 1]
     u, v = state[S_U], state[S_V]
     if u < ramp[R_UENTRY]:
-        to_floor(state, ramps)
+        if floor_clear(state, ramps, segs, lo, hi):
+            to_floor(state, ramps)
         return False
     if u > ramp[R_LEN] or v < 0.0 or v > ramp[R_WID]:
         if plane_height(ramp, u, v) > max_step:
             return True  # centre of mass over the edge: the robot falls off (SPEC §2 "fell")
-        to_floor(state, ramps)
+        if floor_clear(state, ramps, segs, lo, hi):
+            to_floor(state, ramps)
     return False

@@ -8,9 +8,13 @@ Outcomes:
   controller is in PHASE_DONE;
 * ``false_hill`` — the controller entered PHASE_CLIMB while the robot was not on a ramp, or reached
   PHASE_DONE without ever having been on one (the run ends at once when ``end_on_false_hill``);
-* ``climb_failed`` (**extension**) — PHASE_DONE after being on a ramp, but the top was never reached
-  or the robot was not back on the floor (the thesis's ``*`` results: hill found, climb failed);
-* ``fell`` — the centre of mass went over a drop (ends the run);
+* ``climb_failed`` (**extension**) — the climb began on a ramp and the robot left the ramp without
+  having reached its top (the moment it happens), or PHASE_DONE after being on a ramp with the top never
+  reached or not back on the floor (the thesis's ``*`` results: hill found, climb failed); the top only
+  counts once the climb phase has begun;
+* ``fell`` — the centre of mass went over a drop, i.e. out of the support polygon (the wheels and
+  caster on ground plus the drop edge the body rests on when a wheel hangs, see :mod:`sim.engine`;
+  ends the run);
 * ``stuck`` — less than ``stuck_distance`` of net motion during ``stuck_time``;
 * ``timeout`` — the time cap was reached;
 * ``error`` — the controller raised.
@@ -83,8 +87,14 @@ def judge_motion(state: np.ndarray, ramps: np.ndarray, front_over_top: bool, fel
     if fell:
         end(state, FELL, tick)
         return
-    if surf > 0 and (front_over_top or ramps[surf - 1][R_LEN] - state[S_U] < cfg[C_TOPZ]):
+    climbing = state[S_CLIMBT] >= 0
+    # the top counts only in the climb phase (issue 9 item 4: a search could drive up to it)
+    if climbing and surf > 0 and (front_over_top or ramps[surf - 1][R_LEN] - state[S_U] < cfg[C_TOPZ]):
         state[S_TOP] = 1.0
+    if climbing and surf == 0 and state[S_FALSE] == 0 and state[S_TOP] == 0:
+        # a climb that began on a ramp left it without having reached the top (SPEC §2)
+        end(state, CLIMB_FAILED, tick)
+        return
     dx, dy, dz = state[S_X] - state[S_ANCX], state[S_Y] - state[S_ANCY], state[S_Z] - state[S_ANCZ]
     if math.sqrt(dx * dx + dy * dy + dz * dz) >= cfg[C_STUCKD]:
         state[S_ANCX], state[S_ANCY], state[S_ANCZ], state[S_ANCT] = state[S_X], state[S_Y], state[S_Z], tick

@@ -13,9 +13,10 @@ Flags: :data:`COLLIDE` (blocks the body), :data:`IR` (seen by the wall sensor), 
   ground clearance, IR-visible where higher than the wall sensor), a non-enterable low end, and the
   line across the ramp where its surface reaches the sensor height (so approaching the foot of a ramp
   lights the wall sensor — what sends the thesis controller into Test for Hill, 3.2.4);
-* ramp: boxes lying on it (projected into face coordinates), and the same sensor-height line seen
-  from below: while the robot straddles the foot of a real ramp it is pitched less than the slope, so
-  its IR ray still meets the slope ahead. The ramp's side and top edges are drops, not walls.
+* ramp: boxes lying on it (projected into face coordinates); every floor obstacle and the arena
+  bounds where they stand taller than the board there (:func:`_solids_on_ramp`); and the same
+  sensor-height line seen from below: while the robot straddles the foot of a real ramp it is pitched
+  less than the slope, so its IR ray still meets the slope ahead. The ramp's side and top edges are drops, not walls.
 
 ``ramps`` (R, :data:`RAMP_COLS`): origin, e_u, e_v, normal, length, width, u_entry (where the surface
 emerges from the floor), the inverse of the xy part of ``[e_u e_v]`` (floor point -> face u, v),
@@ -160,6 +161,50 @@ def _block_surface(box: Box, faces: tuple[RampFace, ...], ramps: np.ndarray) -> 
     return 0
 
 
+def _solids_on_ramp(ramp: np.ndarray, solids: list[tuple[list[tuple[float, float]], float]],
+                    config: SimConfig) -> list[tuple[tuple[float, float], tuple[float, float], int]]:
+    """Edges of floor obstacles (footprint, top height) as walls of a robot on ``ramp``, in face
+    coordinates (issue 9 item 2: a ramp robot passed through a 0.475 m block reaching into the low part
+    of NHC1's board). A vertical wall of the footprint meets the face plane at the face point above its
+    floor point, so each footprint edge maps to a straight face segment; it blocks the body where the
+    obstacle's top is more than ``body_clearance`` above the board there, and is seen by the wall
+    sensor where it is more than ``wall_sensor_height`` above (the board height is linear along the
+    edge, so each is one clipped piece). Only edges within a body radius of the face are kept, since
+    the centre of a ramp robot is always on its face."""
+    reach = BODY_RADIUS + 0.05
+    u_lo, u_hi = ramp[R_UENTRY] - reach, ramp[R_LEN] + reach
+    v_lo, v_hi = -reach, ramp[R_WID] + reach
+    out: list[tuple[tuple[float, float], tuple[float, float], int]] = []
+    for pts, top in solids:
+        uv = [floor_to_face(ramp, x, y) for x, y in pts]
+        for i, a in enumerate(uv):
+            b = uv[(i + 1) % len(uv)]
+            if max(a[0], b[0]) < u_lo or min(a[0], b[0]) > u_hi or max(a[1], b[1]) < v_lo \
+                    or min(a[1], b[1]) > v_hi:
+                continue
+            ha = ramp[R_ORIGIN + 2] + a[0] * ramp[R_EU + 2] + a[1] * ramp[R_EV + 2]
+            hb = ramp[R_ORIGIN + 2] + b[0] * ramp[R_EU + 2] + b[1] * ramp[R_EV + 2]
+            pieces = []
+            for margin, flag in ((config.body_clearance, COLLIDE), (config.wall_sensor_height, IR)):
+                # t in [0, 1] where ha + t (hb - ha) < top - margin
+                limit = top - margin
+                if ha < limit and hb < limit:
+                    t0, t1 = 0.0, 1.0
+                elif ha >= limit and hb >= limit:
+                    continue
+                else:
+                    t = (limit - ha) / (hb - ha)
+                    t0, t1 = (0.0, t) if ha < limit else (t, 1.0)
+                pieces.append((t0, t1, flag))
+            if len(pieces) == 2 and pieces[0][:2] == pieces[1][:2]:
+                pieces = [(pieces[0][0], pieces[0][1], COLLIDE | IR)]
+            for t0, t1, flag in pieces:
+                p0 = (a[0] + t0 * (b[0] - a[0]), a[1] + t0 * (b[1] - a[1]))
+                p1 = (a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1]))
+                out.append((p0, p1, flag))
+    return out
+
+
 def compile_scene(world: World, config: SimConfig) -> Scene:
     """Build the kernel arrays for ``world`` under ``config``'s clearances and sensor height."""
     faces = world.ramps()
@@ -172,22 +217,25 @@ def compile_scene(world: World, config: SimConfig) -> Scene:
             rows.append((float(surface), a[0], a[1], b[0], b[1], float(flags), normal[0], normal[1]))
 
     floor_polygons: list[tuple[tuple[float, float], ...]] = []
+    #: floor obstacles with their top height, also walls for robots on a ramp (issue 9 item 2)
+    floor_solids: list[tuple[list[tuple[float, float]], float]] = []
 
-    def polygon(surface: int, pts: list[tuple[float, float]]) -> None:
+    def polygon(surface: int, pts: list[tuple[float, float]], top: float = math.inf) -> None:
         if surface == 0:
             floor_polygons.append(tuple(pts))
+            floor_solids.append((pts, top))
         for i, p in enumerate(pts):
             add(surface, p, pts[(i + 1) % len(pts)], COLLIDE | IR)
 
     for solid in world.solids:
         if solid.height > config.body_clearance:
-            polygon(0, [(float(x), float(y)) for x, y in solid.footprint])
+            polygon(0, [(float(x), float(y)) for x, y in solid.footprint], float(solid.height))
     for box in world.blocks():
         surface = _block_surface(box, faces, ramps)
         corners = box.corners()
         if surface == 0:
             if corners[:, 2].max() > config.body_clearance:
-                polygon(0, convex_hull(corners[:, :2]))
+                polygon(0, convex_hull(corners[:, :2]), float(corners[:, 2].max()))
         else:
             face = faces[surface - 1]
             rel = corners - np.asarray(face.origin)
@@ -197,6 +245,10 @@ def compile_scene(world: World, config: SimConfig) -> Scene:
     arena = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
     for i, p in enumerate(arena):
         add(0, p, arena[(i + 1) % 4], COLLIDE | IR)
+    floor_solids.append((arena, math.inf))
+    for r in range(len(faces)):
+        for a, b, kind in _solids_on_ramp(ramps[r], floor_solids, config):
+            add(1 + r, a, b, kind)
     for r, face in enumerate(faces):
         row = ramps[r]
         u_entry = row[R_UENTRY]

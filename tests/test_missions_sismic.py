@@ -3,7 +3,8 @@
 Clean sensors, thesis settings (20°, 350 mm, 40 mm/s), the start jittered by 2 cm / 2°
 (``sim.mission.start_jitter``, as the sweeps do). Seeds picked from
 ``benchmarks/mission_outcomes.py`` runs where the hill is found early, to keep the tests fast; the
-benchmark prints the rates over many seeds (docs/navigation.md)."""
+benchmark prints the rates over many seeds (docs/navigation.md). The times changed with issue 9
+(Drive marks its track along its final heading, the climb's search sweeps; same seeds)."""
 
 from __future__ import annotations
 
@@ -24,11 +25,11 @@ def jittered(world_name: str, seed: int, max_time: float):
 
 
 def test_nhc3_finds_climbs_and_descends_the_hill() -> None:
-    # jitter seed 3: hill found at ~111.8 s, mission complete at ~391.7 s (thesis: 1453* s)
-    result = jittered("nhc3", 3, 500.0)
+    # jitter seed 3: hill found at ~820.2 s, mission complete at ~1002.8 s (thesis: 1453* s)
+    result = jittered("nhc3", 3, 1200.0)
     assert result.outcome == "success"
-    assert result.search_time is not None and 100.0 < result.search_time < 120.0
-    assert result.search_time < result.mission_time < 420.0
+    assert result.search_time is not None and 810.0 < result.search_time < 830.0
+    assert result.search_time < result.mission_time < 1020.0
     assert check_trace(result.trace) == []
     states = set(result.trace.states())
     assert {"Drive", "Test for Hill", "Turn", "Search Up Right", "Drive Up", "Turn Down", "Drive Down",
@@ -36,11 +37,11 @@ def test_nhc3_finds_climbs_and_descends_the_hill() -> None:
 
 
 def test_nhc1_finds_the_hill_after_walls_and_bumps() -> None:
-    # jitter seed 32: hill found at ~430 s, mission complete at ~581 s (thesis: 655.8* s). Before the
+    # jitter seed 32: hill found at ~780.7 s, mission complete at ~970.5 s (thesis: 655.8* s). Before the
     # obstacle-marking fix every NHC1 run ended "stuck" in a two-heading cycle against a wall.
-    result = jittered("nhc1", 32, 800.0)
+    result = jittered("nhc1", 32, 1200.0)
     assert result.outcome == "success"
-    assert result.search_time is not None and 400.0 < result.search_time < 460.0
+    assert result.search_time is not None and 770.0 < result.search_time < 790.0
     assert check_trace(result.trace) == []
     states = set(result.trace.states())
     assert {"Bump Backup", "Bump Turn", "Turn", "Test for Hill", "Done"} <= states

@@ -15,14 +15,14 @@ from sim.world.builtin import load_world
 
 @pytest.fixture(scope="module")
 def trace():
-    """A whole successful mission in nhc3 (≈ 390 simulated s, a few wall seconds): start jitter seed 3."""
+    """A whole successful mission in nhc3 (≈ 1000 simulated s, a few wall seconds): start jitter seed 3."""
     import math
 
     from sim.mission import start_jitter
 
     world = load_world("nhc3")
     pose = start_jitter(world, seed=3, position_sd=0.02, heading_sd=math.radians(2.0))
-    result = run_missions(world, SismicController(1), seeds=[3], max_time=500.0, start_poses=[pose],
+    result = run_missions(world, SismicController(1), seeds=[3], max_time=1500.0, start_poses=[pose],
                           record=True)[0]
     assert result.outcome == "success"
     return result.trace
