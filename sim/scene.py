@@ -16,7 +16,8 @@ Flags: :data:`COLLIDE` (blocks the body), :data:`IR` (seen by the wall sensor), 
 * ramp: boxes lying on it (projected into face coordinates); every floor obstacle and the arena
   bounds where they stand taller than the board there (:func:`_solids_on_ramp`); and the same
   sensor-height line seen from below: while the robot straddles the foot of a real ramp it is pitched
-  less than the slope, so its IR ray still meets the slope ahead. The ramp's side and top edges are drops, not walls.
+  less than the slope, so its IR ray still meets the slope ahead. The ramp's side and top edges are
+  drops, not walls.
 
 ``ramps`` (R, :data:`RAMP_COLS`): origin, e_u, e_v, normal, length, width, u_entry (where the surface
 emerges from the floor), the inverse of the xy part of ``[e_u e_v]`` (floor point -> face u, v),
