@@ -27,7 +27,7 @@ from numba import njit
 
 from sim.contacts import clear_of
 from sim.robot import BODY_RADIUS
-from sim.scene import R_ENTER, R_EU, R_EV, R_INV, R_LEN, R_N, R_ORIGIN, R_UENTRY, R_WID
+from sim.scene import R_ENTER, R_EU, R_EV, R_INV, R_LEN, R_N, R_ORIGIN, R_UENTRY, R_USLOPE, R_WID
 
 # state columns: pose, wheels, motion of the last tick, impact, odometry, referee
 S_U, S_V, S_H, S_SURF, S_VL, S_VR, S_VLIN, S_OMEGA, S_ACCF = range(9)
@@ -107,13 +107,19 @@ def to_floor(state: np.ndarray, ramps: np.ndarray) -> None:
 
 
 @njit(cache=True)
+def entry_u(ramp: np.ndarray, v: float) -> float:
+    """Slope coordinate of the ramp's low end (where the face meets the floor) across it at v."""
+    return ramp[R_UENTRY] + v * ramp[R_USLOPE]
+
+
+@njit(cache=True)
 def floor_clear(state: np.ndarray, ramps: np.ndarray, segs: np.ndarray, lo: int, hi: int) -> bool:
     """Whether a ramp robot's body, placed on the floor below its centre, overlaps no floor wall
     (``segs[lo:hi]``, the floor's ``COLLIDE`` rows), or is a body radius below the face's low end."""
     ramp = ramps[int(state[S_SURF]) - 1]
-    if state[S_U] < ramp[R_UENTRY] - BODY_RADIUS:
-        return True
     u, v = state[S_U], state[S_V]
+    if u < entry_u(ramp, v) - BODY_RADIUS:
+        return True
     x = ramp[R_ORIGIN] + u * ramp[R_EU] + v * ramp[R_EV]
     y = ramp[R_ORIGIN + 1] + u * ramp[R_EU + 1] + v * ramp[R_EV + 1]
     return clear_of(x, y, segs, lo, hi)
@@ -131,13 +137,13 @@ def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: 
             dx, dy = state[S_U] - ramp[R_ORIGIN], state[S_V] - ramp[R_ORIGIN + 1]
             u = ramp[R_INV] * dx + ramp[R_INV + 1] * dy
             v = ramp[R_INV + 2] * dx + ramp[R_INV + 3] * dy
-            if ramp[R_UENTRY] <= u <= ramp[R_LEN] and 0.0 <= v <= ramp[R_WID] and ramp[R_ENTER] > 0:
+            if entry_u(ramp, v) <= u <= ramp[R_LEN] and 0.0 <= v <= ramp[R_WID] and ramp[R_ENTER] > 0:
                 to_ramp(state, ramps, r)
                 return False
         return False
     ramp = ramps[surf - 1]
     u, v = state[S_U], state[S_V]
-    if u < ramp[R_UENTRY]:
+    if u < entry_u(ramp, v):
         if floor_clear(state, ramps, segs, lo, hi):
             to_floor(state, ramps)
         return False

@@ -19,9 +19,10 @@ Flags: :data:`COLLIDE` (blocks the body), :data:`IR` (seen by the wall sensor), 
   less than the slope, so its IR ray still meets the slope ahead. The ramp's side and top edges are
   drops, not walls.
 
-``ramps`` (R, :data:`RAMP_COLS`): origin, e_u, e_v, normal, length, width, u_entry (where the surface
-emerges from the floor), the inverse of the xy part of ``[e_u e_v]`` (floor point -> face u, v),
-and whether the low end can be driven onto (step ≤ ``max_step``).
+``ramps`` (R, :data:`RAMP_COLS`): origin, e_u, e_v, normal, length, width, u_entry (at v = 0: where
+the surface emerges from the floor), the inverse of the xy part of ``[e_u e_v]`` (floor point -> face
+u, v), whether the low end can be driven onto (step ≤ ``max_step``), and du/dv of the low end (a board
+tilted across meets the floor along a line that is not square to the slope).
 """
 
 from __future__ import annotations
@@ -39,9 +40,10 @@ COLLIDE = 1
 IR = 2
 ONE_SIDED = 4
 SEG_COLS = 15
-RAMP_COLS = 20
+RAMP_COLS = 21
 # ramp columns
 R_ORIGIN, R_EU, R_EV, R_N, R_LEN, R_WID, R_UENTRY, R_INV, R_ENTER = 0, 3, 6, 9, 12, 13, 14, 15, 19
+R_USLOPE = 20
 
 
 def convex_hull(points: np.ndarray) -> list[tuple[float, float]]:
@@ -66,17 +68,18 @@ def convex_hull(points: np.ndarray) -> list[tuple[float, float]]:
     return lower[:-1] + upper[:-1]
 
 
-def _height(face: RampFace, u: float) -> float:
-    """Height above the floor of the face's centre line at slope coordinate u."""
-    return float(face.point(u, face.width / 2)[2])
+def _height(face: RampFace, u: float, v: float | None = None) -> float:
+    """Height above the floor of the face at slope coordinate u, across it at v (default: its centre line)."""
+    return float(face.point(u, face.width / 2 if v is None else v)[2])
 
 
-def _u_at_height(face: RampFace, h: float, lo: float) -> float:
-    """Slope coordinate where the surface reaches height h (clipped to [lo, length])."""
+def _u_at_height(face: RampFace, h: float, lo: float, v: float | None = None) -> float:
+    """Slope coordinate where the surface reaches height h along the line across at v (default: the
+    centre line), clipped to [lo, length]."""
     rise = face.e_u[2]
     if rise <= 1e-12:
-        return face.length if _height(face, 0.0) < h else lo
-    return min(face.length, max(lo, (h - _height(face, 0.0)) / rise))
+        return face.length if _height(face, 0.0, v) < h else lo
+    return min(face.length, max(lo, (h - _height(face, 0.0, v)) / rise))
 
 
 @dataclass
@@ -142,11 +145,15 @@ def _ramp_row(face: RampFace, config: SimConfig) -> np.ndarray:
     row[R_EV:R_EV + 3] = face.e_v
     row[R_N:R_N + 3] = face.normal
     row[R_LEN], row[R_WID] = face.length, face.width
-    u_entry = _u_at_height(face, 0.0, 0.0)
-    row[R_UENTRY] = u_entry
+    # the low end is where the face meets the floor: a line across that is not square to the slope
+    # when the board is also tilted across (NHC1/3: 1.2 deg, 1.6 cm over half the width; issue 9 item 8)
+    u0 = _u_at_height(face, 0.0, 0.0, 0.0)
+    u1 = _u_at_height(face, 0.0, 0.0, face.width)
+    row[R_UENTRY], row[R_USLOPE] = u0, (u1 - u0) / face.width
     mat = np.array([[face.e_u[0], face.e_v[0]], [face.e_u[1], face.e_v[1]]])
     row[R_INV:R_INV + 4] = np.linalg.inv(mat).ravel()
-    row[R_ENTER] = 1.0 if _height(face, u_entry) <= config.max_step + 1e-9 else 0.0
+    step = max(_height(face, u0, 0.0), _height(face, u1, face.width))
+    row[R_ENTER] = 1.0 if step <= config.max_step + 1e-9 else 0.0
     return row
 
 
@@ -173,7 +180,8 @@ def _solids_on_ramp(ramp: np.ndarray, solids: list[tuple[list[tuple[float, float
     edge, so each is one clipped piece). Only edges within a body radius of the face are kept, since
     the centre of a ramp robot is always on its face."""
     reach = BODY_RADIUS + 0.05
-    u_lo, u_hi = ramp[R_UENTRY] - reach, ramp[R_LEN] + reach
+    u_lo = min(ramp[R_UENTRY], ramp[R_UENTRY] + ramp[R_USLOPE] * ramp[R_WID]) - reach
+    u_hi = ramp[R_LEN] + reach
     v_lo, v_hi = -reach, ramp[R_WID] + reach
     out: list[tuple[tuple[float, float], tuple[float, float], int]] = []
     for pts, top in solids:
@@ -252,28 +260,33 @@ def compile_scene(world: World, config: SimConfig) -> Scene:
             add(1 + r, a, b, kind)
     for r, face in enumerate(faces):
         row = ramps[r]
-        u_entry = row[R_UENTRY]
-        u_clear = _u_at_height(face, config.body_clearance, u_entry)
-        u_seen = _u_at_height(face, config.wall_sensor_height, u_entry)
         length, width = face.length, face.width
+        # lines across the face where it reaches a height: (u at v = 0, u at v = width)
+        u_entry = (row[R_UENTRY], row[R_UENTRY] + row[R_USLOPE] * width)
+        u_clear = tuple(_u_at_height(face, config.body_clearance, u_entry[k], v)
+                        for k, v in enumerate((0.0, width)))
+        u_seen = tuple(_u_at_height(face, config.wall_sensor_height, u_entry[k], v)
+                       for k, v in enumerate((0.0, width)))
 
         def xy(u: float, v: float, _face: RampFace = face) -> tuple[float, float]:
             p = _face.point(u, v)
             return float(p[0]), float(p[1])
 
-        for v in (0.0, width):
-            add(0, xy(u_clear, v), xy(length, v), COLLIDE)
-            add(0, xy(u_seen, v), xy(length, v), IR)
+        for k, v in enumerate((0.0, width)):
+            add(0, xy(u_clear[k], v), xy(length, v), COLLIDE)
+            add(0, xy(u_seen[k], v), xy(length, v), IR)
         if _height(face, length) > config.body_clearance:
             add(0, xy(length, 0.0), xy(length, width), COLLIDE)
         if _height(face, length) > config.wall_sensor_height:
             add(0, xy(length, 0.0), xy(length, width), IR)
         if not row[R_ENTER]:
-            add(0, xy(u_entry, 0.0), xy(u_entry, width), COLLIDE | IR)
-        if u_seen < length:
+            add(0, xy(u_entry[0], 0.0), xy(u_entry[1], width), COLLIDE | IR)
+        if min(u_seen) < length:
             down = -np.asarray(face.e_u[:2]) / max(1e-12, float(np.hypot(*face.e_u[:2])))
-            add(0, xy(u_seen, 0.0), xy(u_seen, width), IR | ONE_SIDED, (float(down[0]), float(down[1])))
-            add(1 + r, (u_seen, 0.0), (u_seen, width), IR | ONE_SIDED, (-1.0, 0.0))
+            add(0, xy(u_seen[0], 0.0), xy(u_seen[1], width), IR | ONE_SIDED, (float(down[0]), float(down[1])))
+            du = u_seen[1] - u_seen[0]
+            add(1 + r, (u_seen[0], 0.0), (u_seen[1], width), IR | ONE_SIDED,
+                (-width / math.hypot(width, du), du / math.hypot(width, du)))
     base = np.array(rows, dtype=np.float64).reshape(-1, 8)
     flags = base[:, 5].astype(int)
     group = np.where(flags & COLLIDE, np.where(flags & IR, 1, 0), 2)

@@ -121,3 +121,18 @@ def test_a_drive_wheel_over_a_drop_has_no_traction() -> None:
     wheel_x = (wheel[:, 0] - 1.0) / math.cos(TILT)  # floor x -> slope u of the (extended) face plane
     assert np.ptp(wheel_x) < 1e-3 and np.ptp(wheel[:, 1]) < 1e-3
     assert res.outcome == "timeout"  # its centre is still over the board: it hangs, it does not tip
+
+
+@pytest.mark.parametrize("name", ["nhc1", "nhc3"])
+def test_the_low_end_is_where_the_cross_tilted_board_meets_the_floor(name: str) -> None:
+    """Issue 9 item 8: NHC1/3's board is also tilted 1.2 deg across; a low end square to the slope had
+    a step of up to 1.6 cm at one corner (above max_step), the board 1.6 cm under the floor at the other."""
+    from sim.config import SimConfig
+    from sim.kinematics import entry_u, plane_height
+    from sim.scene import R_WID, compile_scene
+
+    ramp = compile_scene(load_world(name), SimConfig()).ramps[0]
+    for v in (0.0, ramp[R_WID] / 2, ramp[R_WID]):
+        assert abs(plane_height(ramp, entry_u(ramp, v), v)) < 1e-9
+    across = abs(plane_height(ramp, entry_u(ramp, ramp[R_WID] / 2), 0.0))
+    assert 0.015 < across < 0.017  # what the square line had at its corners
