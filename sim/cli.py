@@ -88,10 +88,20 @@ def run(
         ),
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as one JSON object.")] = False,
+    sim: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--sim",
+            metavar="KEY=VALUE",
+            help="Change a simulator setting, e.g. wheel_accel=1.0, contact_decel_time=0.06, "
+            "faults.accel_noise_sd=0.01 (repeatable; README, The simulator).",
+        ),
+    ] = None,
 ) -> None:
     """Run one mission and print its outcome, search time and mission time."""
-    from sim.config import SimConfig
+    from sim.config import SimConfig, apply_settings, parse_assignments
     from sim.controllers import create_controller
+    from sim.faults import FaultProfile
     from sim.mission import run_missions
     from sim.world.builtin import load_world
     from statecharts.declarations import parse_param_assignments
@@ -103,7 +113,8 @@ def run(
         _check_output_suffix(trace, (".npz",), "--trace")
     the_world = load_world(world)
     ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
-    config = SimConfig(odometry=odometry.value)
+    config, profile = apply_settings(parse_assignments(sim or []), SimConfig(odometry=odometry.value),
+                                     FaultProfile.named(faults.value))
     start_poses = None
     if jitter:
         from sim.mission import start_jitter
@@ -118,7 +129,7 @@ def run(
         ctl,
         seeds=[seed],
         config=config,
-        faults=faults.value,
+        faults=profile,
         max_time=max_time,
         record=record,
         start_poses=start_poses,
@@ -143,6 +154,7 @@ def run(
         "seed": seed,
         "params": params,
         "faults": faults.value,
+        **({"sim": parse_assignments(sim)} if sim else {}),
         **result.to_dict(),
     }
     summary.pop("trace", None)

@@ -148,3 +148,82 @@ class SimConfig:
         rows = [(int(round(t / self.dt)), int(round(t / self.dt)) + self.press_ticks, col)
                 for col, times in enumerate((self.play_presses, self.advance_presses)) for t in times]
         return np.array(rows, dtype=np.int64).reshape(-1, 3)
+
+
+#: prefix of a simulator setting in a sweep setting (``sim.wheel_accel``) and of a fault-profile field
+#: (``faults.accel_noise_sd``); chart parameters have no dot
+SIM_PREFIX, FAULTS_PREFIX = "sim.", "faults."
+#: the settings ``--sim`` and a spec's ``sim:`` block may change: the scalar physics, sensor and referee
+#: values (button presses and the odometry convention have their own options)
+SWEEPABLE = tuple(f.name for f in dataclasses.fields(SimConfig)
+                  if f.name not in ("play_presses", "advance_presses", "odometry"))
+
+
+def _coerce(value: Any, kind: type, field: str) -> Any:
+    """``value`` (a number/bool, or the text of one from the command line) as a ``kind``."""
+    if isinstance(value, str):
+        text = value.strip().lower()
+        if kind is bool:
+            if text not in ("true", "false", "1", "0"):
+                raise SimulationError(f"expected true or false, got {value!r}", field=field)
+            return text in ("true", "1")
+        try:
+            value = int(text) if kind is int else float(text)
+        except ValueError:
+            raise SimulationError(f"expected {'an integer' if kind is int else 'a number'}, got {value!r}",
+                                  field=field) from None
+    if kind is bool:
+        if not isinstance(value, bool):
+            raise SimulationError(f"expected true or false, got {value!r}", field=field)
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise SimulationError(f"expected a number, got {value!r}", field=field)
+    if kind is int:
+        if float(value) != int(value):
+            raise SimulationError(f"expected an integer, got {value!r}", field=field)
+        return int(value)
+    return float(value)
+
+
+def apply_settings(values: dict[str, Any], config: SimConfig, faults: Any) -> tuple[SimConfig, Any]:
+    """``config`` and the fault profile ``faults`` (a :class:`~sim.faults.FaultProfile`) with simulator
+    settings changed: keys are :data:`SWEEPABLE` names (``wheel_accel``) or ``faults.<field>``
+    (``faults.accel_noise_sd``), optionally prefixed ``sim.``; values numbers, bools or their text.
+    Every value is validated; an unknown key or a bad value raises SimulationError naming it."""
+    from sim.faults import FaultProfile
+
+    sim_changes: dict[str, Any] = {}
+    fault_changes: dict[str, Any] = {}
+    fault_fields = {f.name: f for f in dataclasses.fields(FaultProfile) if f.name != "name"}
+    types = {f.name: f.type for f in dataclasses.fields(SimConfig)}
+    for raw_key, value in values.items():
+        key = raw_key[len(SIM_PREFIX):] if raw_key.startswith(SIM_PREFIX) else raw_key
+        if key.startswith(FAULTS_PREFIX):
+            name = key[len(FAULTS_PREFIX):]
+            if name not in fault_fields:
+                raise SimulationError(f"unknown fault-profile field (known: {', '.join(fault_fields)})",
+                                      field=raw_key)
+            fault_changes[name] = _coerce(value, float, raw_key)
+        elif key in SWEEPABLE:
+            kind = {"float": float, "int": int, "bool": bool}[str(types[key])]
+            sim_changes[key] = _coerce(value, kind, raw_key)
+        else:
+            raise SimulationError(f"unknown simulator setting (known: {', '.join(SWEEPABLE)}, "
+                                  f"faults.<{'|'.join(fault_fields)}>)", field=raw_key)
+    if sim_changes:
+        config = config.replace(**sim_changes)
+    if fault_changes:
+        faults = dataclasses.replace(faults, **fault_changes)
+    return config, faults
+
+
+def parse_assignments(pairs: list[str], *, option: str = "--sim") -> dict[str, str]:
+    """``KEY=VALUE`` texts (``--sim wheel_accel=1.0``) as a mapping; a malformed one raises
+    SimulationError naming the option."""
+    out: dict[str, str] = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or not key.strip() or not value.strip():
+            raise SimulationError(f"expected KEY=VALUE, got {pair!r}", field=option)
+        out[key.strip()] = value.strip()
+    return out

@@ -10,7 +10,7 @@ import typer
 from hillclimb.errors import ExperimentError
 
 SpecArg = Annotated[
-    str, typer.Argument(help="Spec YAML file, or a built-in spec name (thesis-4.1, -4.2, -4.3).")
+    str, typer.Argument(help="Spec YAML file, or a built-in spec name (thesis-4.1, -4.2, -4.3, sensitivity).")
 ]
 DbArg = Annotated[Path, typer.Argument(help="SQLite results database.")]
 
@@ -42,15 +42,29 @@ def register(app: typer.Typer) -> None:
             str | None, typer.Option("--faults", help="Override the sensor fault profile: clean, thesis.")
         ] = None,
         quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress bar.")] = False,
+        sim: Annotated[
+            list[str] | None,
+            typer.Option(
+                "--sim",
+                metavar="KEY=VALUE",
+                help="Change a simulator setting for every run, e.g. wheel_accel=1.0 (repeatable).",
+            ),
+        ] = None,
     ) -> None:
         """Run a parameter sweep; resumes where a stopped sweep left off."""
+        from hillclimb.errors import SimulationError
         from hillclimb.experiments.executor import run_sweep
         from hillclimb.experiments.spec import load_spec
+        from sim.config import parse_assignments
 
         if scheduler is not None and dask_local:
             raise ExperimentError("give either --scheduler or --dask-local", field="--scheduler")
+        try:
+            overrides = parse_assignments(sim or [])
+        except SimulationError as exc:
+            raise ExperimentError(exc.message, field="--sim") from None
         loaded = load_spec(spec).with_overrides(
-            seeds=seeds, max_time=max_time, controller=controller, faults=faults
+            seeds=seeds, max_time=max_time, controller=controller, faults=faults, sim=overrides
         )
         summary = run_sweep(
             loaded, db=output, workers=workers, scheduler=scheduler, dask_local=dask_local, progress=not quiet

@@ -93,7 +93,9 @@ def _spec_blocks(
         ("h2", f"{spec.name}" + (f" — {spec.description}" if spec.description else "")),
         (
             "p",
-            f"Controller `{spec.controller}`, faults `{spec.faults}`, start jitter "
+            f"Controller `{spec.controller}`, faults `{spec.faults}`, "
+            + (f"simulator `{', '.join(f'{k}={v}' for k, v in spec.sim)}`, " if spec.sim else "")
+            + "start jitter "
             f"{spec.position_sd:g} m / {spec.heading_sd_deg:g}°, time cap {cap:g} s, "
             f"{len(runs)} runs (conditions hash `{spec_hash}`). Times in s; medians and "
             "IQR are Kaplan–Meier with unfinished runs censored at the cap; "

@@ -90,9 +90,12 @@ class ExperimentSpec:
     max_time: float = 3600.0
     batch: int = 10
     description: str = ""
+    #: simulator settings for every run (``sim:`` block / ``--sim``), sorted ``(key, value)`` pairs
+    sim: tuple[tuple[str, Any], ...] = ()
 
     def identity(self) -> dict[str, Any]:
-        """The result-determining content, as plain JSON data."""
+        """The result-determining content, as plain JSON data (``sim`` only when set, so specs without
+        it keep their hash and their stored runs)."""
         return {
             "controller": self.controller,
             "chart_sha256": self.chart_digest(),
@@ -102,7 +105,7 @@ class ExperimentSpec:
             "position_sd": self.position_sd,
             "heading_sd_deg": self.heading_sd_deg,
             "max_time": self.max_time,
-        }
+        } | ({"sim": dict(self.sim)} if self.sim else {})
 
     def chart_digest(self) -> str | None:
         """SHA-256 of the *composed* chart (includes resolved) the runs execute, so editing an included
@@ -145,9 +148,14 @@ class ExperimentSpec:
         max_time: float | None = None,
         controller: str | None = None,
         faults: str | None = None,
+        sim: dict[str, Any] | None = None,
     ) -> ExperimentSpec:
-        """The spec with the CLI overrides (``--seeds``, ``--max-time``, ``--controller``, ``--faults``)."""
+        """The spec with the CLI overrides (``--seeds``, ``--max-time``, ``--controller``, ``--faults``,
+        ``--sim KEY=VALUE``)."""
         out = self
+        if sim:
+            out = replace(out, sim=tuple(sorted((dict(self.sim) | sim).items())))
+            check_sim_settings(dict(out.sim), field="--sim")
         if faults is not None:
             if faults not in ("clean", "thesis"):
                 raise ExperimentError(f"expected clean or thesis, got {faults!r}", field="--faults")
@@ -190,7 +198,28 @@ def spec_from_json(text: str) -> ExperimentSpec:
         max_time=d["max_time"],
         batch=d["batch"],
         description=d["description"],
+        sim=tuple((str(k), v) for k, v in d.get("sim", {}).items()),
     )
+
+
+def check_sim_settings(values: dict[str, Any], *, field: str, file: Path | None = None,
+                       line: int | None = None) -> None:
+    """Validate simulator settings (``sim:`` block, ``sim.*``/``faults.*`` keys of a setting, ``--sim``)
+    against the simulator's own checks; raises ExperimentError naming the field."""
+    from hillclimb.errors import SimulationError
+    from sim.config import SimConfig, apply_settings
+    from sim.faults import FaultProfile
+
+    try:
+        apply_settings(values, SimConfig(), FaultProfile.named("thesis"))
+    except SimulationError as exc:
+        raise ExperimentError(exc.describe(), file=file, line=line, field=field) from None
+
+
+def split_setting(params: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A setting's chart parameters (no dot) and simulator settings (``sim.*``, ``faults.*``)."""
+    chart = {k: v for k, v in params.items() if "." not in k}
+    return chart, {k: v for k, v in params.items() if "." in k}
 
 
 def _frozen_params(items: Any) -> tuple[tuple[str, Any], ...]:
@@ -311,6 +340,13 @@ def _build(data: dict[str, Any], marks: Any, path: Path) -> ExperimentSpec:
             )
         chart = str(chart_path.resolve())
     jitter = data.get("start_jitter", {})
+    sim_block = dict(data.get("sim", {}))
+    check_sim_settings(sim_block, field="sim", file=path, line=_line_of(marks, ["sim"]))
+    for setting in settings:
+        _, varied = split_setting(setting.as_dict())
+        if varied:
+            where = "grid" if "grid" in data else "settings" if "settings" in data else "base"
+            check_sim_settings(sim_block | varied, field=where, file=path, line=_line_of(marks, [where]))
     return ExperimentSpec(
         name=str(data.get("name", path.stem)),
         description=str(data.get("description", "")),
@@ -326,4 +362,5 @@ def _build(data: dict[str, Any], marks: Any, path: Path) -> ExperimentSpec:
         heading_sd_deg=float(jitter.get("heading_sd_deg", 0.0)),
         max_time=float(data.get("max_time", 3600.0)),
         batch=int(data.get("batch", 10)),
+        sim=tuple(sorted(sim_block.items())),
     )

@@ -17,7 +17,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from hillclimb.experiments.spec import ExperimentSpec, Setting, WorldRef
+from hillclimb.experiments.spec import ExperimentSpec, Setting, WorldRef, split_setting
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,8 @@ class MissionTask:
     position_sd: float
     heading_sd_deg: float
     max_time: float
+    #: the spec's simulator settings (``sim:`` block), applied before the setting's own ``sim.*`` keys
+    sim: tuple[tuple[str, Any], ...] = ()
 
     @classmethod
     def of(
@@ -54,6 +56,7 @@ class MissionTask:
             spec.position_sd,
             spec.heading_sd_deg,
             spec.max_time,
+            spec.sim,
         )
 
 
@@ -83,9 +86,20 @@ def _start_poses(task: MissionTask, world: Any) -> list[Any] | None:
 
 
 def controller_params(setting: Setting) -> dict[str, str] | None:
-    """A setting as the controllers' ``NAME -> VALUE-string`` overrides (as ``--param`` gives them)."""
-    params = setting.as_dict()
+    """A setting's chart parameters as the controllers' ``NAME -> VALUE-string`` overrides (as
+    ``--param`` gives them); its ``sim.*``/``faults.*`` keys are simulator settings (:func:`sim_of`)."""
+    params, _ = split_setting(setting.as_dict())
     return {k: v if isinstance(v, str) else json.dumps(v) for k, v in params.items()} or None
+
+
+def sim_of(task: MissionTask) -> tuple[Any, Any]:
+    """The simulator settings and fault profile of a task: the spec's ``sim:`` block, then the
+    setting's ``sim.*``/``faults.*`` keys, over the defaults and the named fault profile."""
+    from sim.config import SimConfig, apply_settings
+    from sim.faults import FaultProfile
+
+    _, varied = split_setting(task.setting.as_dict())
+    return apply_settings(dict(task.sim) | varied, SimConfig(), FaultProfile.named(task.faults))
 
 
 def run_missions_of(task: MissionTask, *, record: bool = False) -> list[Any]:
@@ -94,6 +108,7 @@ def run_missions_of(task: MissionTask, *, record: bool = False) -> list[Any]:
     from sim.mission import run_missions
 
     world = load_task_world(task.world)
+    config, profile = sim_of(task)
     controller = create_controller(
         task.controller,
         n=len(task.seeds),
@@ -107,7 +122,8 @@ def run_missions_of(task: MissionTask, *, record: bool = False) -> list[Any]:
             world,
             controller,
             seeds=list(task.seeds),
-            faults=task.faults,
+            config=config,
+            faults=profile,
             max_time=task.max_time,
             start_poses=_start_poses(task, world),
             record=record,
