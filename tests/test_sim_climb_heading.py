@@ -4,7 +4,8 @@ Ten seeded missions per thesis world with the thesis fault profile, each started
 before the foot of the ramp and turned up to 35 degrees off it (seeded), so the search finds the hill
 within seconds. On the ramp, facing straight up the fall line gives accelY = 0, so
 ``atan2(accelY, accelX)`` is the Drive Up heading error. Before the fix (Search Up Right/Left ended
-after 1-3 ticks on a wheel transient) the median was 22 degrees, up to 35.
+after 1-3 ticks on a wheel transient) the median was 22 degrees, up to 35. The successes also must
+not have had a drive wheel over a drop (the wheel-drop switches; issue 9 item 5).
 """
 
 from __future__ import annotations
@@ -53,6 +54,7 @@ def drive_up_error(trace: Trace) -> float | None:
 
 def test_drive_up_follows_the_fall_line() -> None:
     errors = []
+    successes = 0
     for name in ("nhc1", "nhc3"):
         world = load_world(name)
         seeds = list(range(10))
@@ -63,5 +65,10 @@ def test_drive_up_follows_the_fall_line() -> None:
             error = drive_up_error(run.trace)
             if error is not None:
                 errors.append(error)
+            if run.outcome == "success":  # issue 9 item 5: no success with a drive wheel over a drop
+                hanging = run.trace.inputs["wheeldropLeft"] | run.trace.inputs["wheeldropRight"]
+                assert not hanging.any(), (name, run.seed)
+                successes += 1
+    assert successes >= 10
     assert len(errors) >= 10  # most of the 20 missions climb
     assert float(np.median(errors)) <= 12.0, sorted(errors)
