@@ -29,13 +29,19 @@ class SimConfig:
     :param dt: control period, s (CyberSim calls the controller every 15 ms).
     :param substeps: physics sub-steps per control period.
     :param max_wheel_speed: wheel command limit, mm/s (SPEC §3: ±500).
-    :param wheel_accel: wheel acceleration limit, m/s². 0.5 m/s² (0.051 g) keeps starts and stops far
-        under the 0.02 g² hill threshold on the floor, and keeps the start of Drive Down on the 11.17°
-        ramp detected as hill: facing downhill accelX = −sin θ + a/g, so with 1 m/s² it read
-        −0.09 g (0.012 g²) and ended the mission at the top at 60–80 mm/s, which the thesis's CyberSim
-        runs at those speeds did not show (Table 4.3).
+    :param wheel_accel: wheel acceleration limit, m/s². **Source: none pins it down** — the Create Open
+        Interface spec gives speeds, not accelerations, and CyberSim's ODE motors are not documented.
+        0.5 m/s² (0.051 g) keeps starts and stops far under the 0.02 g² hill threshold on the floor.
+        It was first chosen over 1 m/s² because the start of Drive Down then read as "no hill" at
+        60–80 mm/s (facing downhill accelX = −sin θ + a/g); the climb chart now needs 20 untilted
+        samples in a row (docs/navigation.md), so that reason is gone. Plausible range 0.5–2 m/s²;
+        ``hillclimb sweep sensitivity`` shows what depends on it (README, reproduction).
     :param contact_decel_time: time over which a collision stops the robot's normal velocity, s; this
-        deceleration shows in the accelerometer (thesis 4.3: the 100 mm/s false hill).
+        deceleration shows in the accelerometer (thesis 4.3: the 100 mm/s false hill). **Source: a
+        physical argument** (a hard bumper against a rigid wall stops within tens of milliseconds;
+        ODE's contact stiffness in CyberSim is not documented): 30 ms, plausible range 15–60 ms. At
+        30 ms a 50 mm/s hit reads 0.029 g² ≥ 0.02, a 40 mm/s hit 0.0185 (SPEC §3); at 60 ms neither
+        reaches the threshold, at 15 ms a 30 mm/s hit does — see the sensitivity statement.
     :param max_step: highest step a wheel can climb (the ramp's low end), m.
     :param body_clearance: ground clearance; ramp side edges higher than this block a floor robot, m.
     :param cliff_depth: ground this far below a cliff sensor counts as a drop, m.

@@ -28,7 +28,10 @@ in the majority of the experiments" (4.4). Each fault had its own way of breakin
   on the 11° ramp accelX changes by ≲ 0.0011 g per tick, so even this little noise often ends the
   search at once: the robot climbs in the direction it came in, and a diagonal entry (more common
   with the IR range varying) ends at a side edge — the thesis's climbs failed in several runs (the
-  ``*`` of Tables 4.1–4.3). At 0.01 g (the first version) nearly every climb failed.
+  ``*`` of Tables 4.1–4.3). At 0.01 g (the first version) nearly every climb failed — which made
+  0.003 g a value chosen for its outcome, not from a source. **Source: an estimate** (a tenth of
+  z's); since issue 9 the climb's search smooths accelX and needs a 0.01 g drop, so it no longer
+  hinges on single samples; ``hillclimb sweep sensitivity`` runs 0.003–0.02 g (README).
 
 Each robot draws its own random numbers from ``numpy.random.default_rng(SeedSequence([seed, 0xFA]))``
 in blocks of :data:`BLOCK` ticks, so a robot's noise depends only on its seed, never on the batch.
