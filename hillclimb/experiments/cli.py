@@ -17,22 +17,25 @@ SpecArg = Annotated[
 DbArg = Annotated[Path, typer.Argument(help="SQLite results database.")]
 
 
+#: options shared by ``sweep`` and ``tune`` (both run through the sweep executor)
+OutputOption = Annotated[Path, typer.Option("-o", "--output", help="SQLite results database.")]
+WorkersOption = Annotated[
+    int | None, typer.Option("--workers", help="Worker processes (default: all cores).")
+]
+SchedulerOption = Annotated[str | None, typer.Option("--scheduler", help="Dask scheduler tcp://HOST:PORT.")]
+DaskLocalOption = Annotated[bool, typer.Option("--dask-local", help="Run on a Dask LocalCluster.")]
+
+
 def register(app: typer.Typer) -> None:
     """Add the experiment subcommands to the ``hillclimb`` app."""
 
     @app.command()
     def sweep(
         spec: SpecArg,
-        output: Annotated[Path, typer.Option("-o", "--output", help="SQLite results database.")] = Path(
-            "results.db"
-        ),
-        workers: Annotated[
-            int | None, typer.Option("--workers", help="Worker processes (default: all cores).")
-        ] = None,
-        scheduler: Annotated[
-            str | None, typer.Option("--scheduler", help="Dask scheduler tcp://HOST:PORT.")
-        ] = None,
-        dask_local: Annotated[bool, typer.Option("--dask-local", help="Run on a Dask LocalCluster.")] = False,
+        output: OutputOption = Path("results.db"),
+        workers: WorkersOption = None,
+        scheduler: SchedulerOption = None,
+        dask_local: DaskLocalOption = False,
         seeds: Annotated[int | None, typer.Option("--seeds", help="Override the seeds per setting.")] = None,
         max_time: Annotated[
             float | None, typer.Option("--max-time", help="Override the time cap (s).")
@@ -88,16 +91,10 @@ def register(app: typer.Typer) -> None:
         spec: Annotated[
             str, typer.Argument(help="Tune spec YAML file, or a built-in one (tune-thesis-small).")
         ],
-        output: Annotated[Path, typer.Option("-o", "--output", help="SQLite results database.")] = Path(
-            "results.db"
-        ),
-        workers: Annotated[
-            int | None, typer.Option("--workers", help="Worker processes (default: all cores).")
-        ] = None,
-        scheduler: Annotated[
-            str | None, typer.Option("--scheduler", help="Dask scheduler tcp://HOST:PORT.")
-        ] = None,
-        dask_local: Annotated[bool, typer.Option("--dask-local", help="Run on a Dask LocalCluster.")] = False,
+        output: OutputOption = Path("results.db"),
+        workers: WorkersOption = None,
+        scheduler: SchedulerOption = None,
+        dask_local: DaskLocalOption = False,
         trials: Annotated[int | None, typer.Option("--trials", min=1, help="Override the trials.")] = None,
         quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress bar.")] = False,
     ) -> None:

@@ -229,23 +229,7 @@ def _attempt(
                 solids.append(Solid(f"block-{k + 1}", footprint_tuple(rect), height))
                 taken.append(rect)
                 break
-    start = _start(rng, interior, solids, boxes)
-    if start is None:
-        return None
-    face = ramp.top_face()
-    notes = (
-        f"ramp ramp-1: slope {math.degrees(face.tilt):.2f}°, length {face.length:.2f} m, width "
-        f"{face.width:.2f} m, top edge {face.top_height:.3f} m high",
-    )
-    return World(
-        name=name,
-        arena=(0.0, 0.0, width, depth),
-        start=start,
-        solids=tuple(solids),
-        boxes=tuple(boxes),
-        source=source,
-        notes=notes,
-    )
+    return _finish(rng, interior, solids, boxes, name, source, (width, depth), ())
 
 
 def _box_on(ramp: Box, rng: np.random.Generator) -> Box:
@@ -361,23 +345,41 @@ def _family_attempt(
                 solids.append(Solid(f"block-{k + 1}", footprint_tuple(rect), height))
                 taken.append(rect)
                 break
+    return _finish(rng, interior, solids, boxes, name, source, (width, depth),
+                   (f"kind {kind.name}: {kind.description}",), boxes_note=True)
+
+
+def _finish(
+    rng: np.random.Generator,
+    interior: Polygon,
+    solids: list[Solid],
+    boxes: list[Box],
+    name: str,
+    source: str,
+    room: tuple[float, float],
+    notes: tuple[str, ...],
+    *,
+    boxes_note: bool = False,
+) -> World | None:
+    """The world of an attempt once its obstacles are placed: a clear start pose (``None`` when there is
+    none) and the notes describing the ramp (``boxes[0]``)."""
     start = _start(rng, interior, solids, boxes)
     if start is None:
         return None
-    face = ramp.top_face()
-    notes = (
-        f"kind {kind.name}: {kind.description}",
+    face = boxes[0].top_face()
+    ramp_note = (
         f"ramp ramp-1: slope {math.degrees(face.tilt):.2f}°, length {face.length:.2f} m, width "
-        f"{face.width:.2f} m, top edge {face.top_height:.3f} m high, {len(boxes) - 1} box(es) on it",
+        f"{face.width:.2f} m, top edge {face.top_height:.3f} m high"
+        + (f", {len(boxes) - 1} box(es) on it" if boxes_note else "")
     )
     return World(
         name=name,
-        arena=(0.0, 0.0, width, depth),
+        arena=(0.0, 0.0, room[0], room[1]),
         start=start,
         solids=tuple(solids),
         boxes=tuple(boxes),
         source=source,
-        notes=notes,
+        notes=(*notes, ramp_note),
     )
 
 
