@@ -31,6 +31,7 @@ from generator.c_expressions import C_TYPES, CType, NameScope, Translator, float
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
 from generator.c_names import c_string, comment, identifier
 from hillclimb.errors import GenerationError
+from statecharts.analysis.translatable import translation_findings
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, StateModel, TransitionModel
 from statecharts.to_sismic import to_sismic
@@ -119,14 +120,8 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     taken: set[str] = set()
     enum = {n: identifier(n, taken, prefix="HC_S_") for n in names}
     depth = {n: sc.depth_for(n) for n in names}
-    for s in model.states.values():
-        if s.is_history and s.memory is None:
-            raise GenerationError(
-                f"state {s.name}: a history state needs 'memory: <state>' (sismic 1.6.14 fails "
-                "when it is entered before its parent was ever exited)",
-                file=s.file,
-                line=s.line,
-            )
+    for finding in translation_findings(model):  # the rules `hillclimb check` reports (issue 10 item 1)
+        raise GenerationError(f"{finding.element}: {finding.message}", file=finding.file, line=finding.line)
     leaves = _max_leaves(model, model.root)
     if leaves > HC_MAX_ACTIVE:
         raise GenerationError(

@@ -60,15 +60,22 @@ def _finding_json(f: Finding) -> dict[str, object]:
 def check(
     chart: Annotated[Path, typer.Argument(help="Statechart YAML (sismic format).")],
     as_json: Annotated[bool, typer.Option("--json", help="Print the findings as JSON.")] = False,
+    param: Annotated[
+        list[str] | None, typer.Option("--param", "-p", metavar="NAME=VALUE", help="Override a parameter.")
+    ] = None,
+    strict: Annotated[
+        bool, typer.Option("--strict", help="Exit 1 on warnings too (design defects such as overlaps).")
+    ] = False,
 ) -> None:
     """Model checks: reachability, traps, initials, history, guard overlap (z3), never-true guards,
-    Moore rule, undeclared/unused names, constructs outside the C-translatable subset."""
+    Moore rule, undeclared/unused names, constructs outside the C-translatable subset. Errors are
+    exactly what `generate` refuses: exit 0 means the chart generates C."""
     from statecharts.analysis import check_model
     from statecharts.loader import load_chart
 
-    model = load_chart(chart, lenient=True)
+    model = load_chart(chart, params=_params(param or []), lenient=True)
     findings = check_model(model)
-    errors = [f for f in findings if f.severity == "error"]
+    errors = [f for f in findings if f.severity == "error" or strict]
     if as_json:
         typer.echo(
             json.dumps(

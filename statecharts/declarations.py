@@ -1,7 +1,9 @@
 """Typed preamble declarations (chart convention 2) and ``--param`` overrides.
 
-The preamble holds only annotated assignments of literals, ``NAME: type = literal``, ``type`` one of
-``int``, ``float``, ``bool``. UPPER_CASE names are parameters, lower_case names variables. A trailing
+The preamble holds only assignments of literals: ``NAME: type = literal``, ``type`` one of ``int``,
+``float``, ``bool``, or plain sismic ``name = literal`` whose type is the literal's (``x = 0`` is an
+``int``, ``limit = 2.5`` a ``float``, ``flag = False`` a ``bool``; issue 10 item 1). UPPER_CASE
+names are parameters, lower_case names variables. A trailing
 comment documents unit/source and may give a closed range ``[lo, hi]`` used by the checker and the
 C generator, e.g. ``DRIVE_SPEED: int = 40  # mm/s [1, 500] (thesis 4.3)``.
 """
@@ -16,7 +18,7 @@ from collections.abc import Mapping
 from dataclasses import replace
 
 from hillclimb.errors import ChartError, ParameterError
-from statecharts.model import ChartType, Declaration, Value
+from statecharts.model import ChartType, Declaration, Finding, Value
 
 _TYPES: dict[str, type] = {"int": int, "float": float, "bool": bool}
 _RANGE = re.compile(r"\[\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*\]")
@@ -94,13 +96,14 @@ def _untyped(node: ast.stmt) -> ast.AnnAssign | None:
 
 
 def parse_preamble(
-    text: str | None, *, file: str, line: int, lenient: bool = False
+    text: str | None, *, file: str, line: int, findings: list[Finding] | None = None
 ) -> dict[str, Declaration]:
     """Parse a preamble into declarations, in order.
 
-    With ``lenient`` (``hillclimb check``/``render`` on any sismic chart), untyped ``name = literal``
-    assignments count as declarations of the literal's type and other statements are skipped (names
-    they define are then reported as undeclared by the code checks).
+    Untyped ``name = literal`` assignments are declarations of the literal's type. Any other statement
+    is refused; with ``findings`` (``hillclimb check``/``render`` on any sismic chart) it is appended
+    there as an error instead of raised, and skipped (names it defines are then reported as undeclared
+    by the code checks).
 
     :param text: the preamble code (``None`` or empty: no declarations).
     :param file: the YAML file, for messages and :attr:`Declaration.file`.
@@ -119,20 +122,19 @@ def parse_preamble(
     decls: dict[str, Declaration] = {}
     for node in tree.body:
         at = line + node.lineno - 1
-        if lenient and not isinstance(node, ast.AnnAssign):
-            converted = _untyped(node)
-            if converted is None:
-                continue
-            node = converted
+        if not isinstance(node, ast.AnnAssign):
+            node = _untyped(node) or node
         if not (
             isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name) and node.value is not None
         ):
-            raise ChartError(
-                "preamble: only declarations 'NAME: int|float|bool = literal' are allowed, found "
-                f"{ast.unparse(node).splitlines()[0]!r}",
-                file=file,
-                line=at,
+            message = (
+                "only declarations 'NAME: int|float|bool = literal' or 'name = literal' are allowed, "
+                f"found {ast.unparse(node).splitlines()[0]!r}"
             )
+            if findings is None:
+                raise ChartError(f"preamble: {message}", file=file, line=at)
+            findings.append(Finding("preamble", "error", "preamble", file, at, message))
+            continue
         name = node.target.id
         where = f"preamble: declaration of {name}"
         if not (isinstance(node.annotation, ast.Name) and node.annotation.id in _TYPES):

@@ -26,7 +26,7 @@ from typing import Literal, cast
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, Declaration, Finding
 
-Role = Literal["guard", "action", "entry", "exit"]
+Role = Literal["guard", "action", "entry", "exit", "before", "after", "always"]
 #: ``math`` functions a chart may call, with their arity (convention 4; all exist in C99 <math.h>
 #: except radians/degrees, which the generator writes out).
 MATH_FUNCTIONS: Mapping[str, int] = {
@@ -91,6 +91,7 @@ _CONSTRUCTS = {
     "Yield": "yield",
 }
 _ROLE_TEXT = {"guard": "guard", "action": "action", "entry": "on entry", "exit": "on exit"}
+_STATEMENT_ROLES = ("action", "entry", "exit")
 
 
 def _construct(node: ast.AST) -> str:
@@ -128,10 +129,55 @@ class CodeUse:
     uses_math: bool = False
 
 
+#: a value's chart type as the C translator infers it (``None``: no value, e.g. ``send()``).
+ValueType = Literal["bool", "int", "float"] | None
+_RANK = {"bool": 0, "int": 1, "float": 2}
+#: C's int64_t, the widest integer the generated code has (every chart int is 64-bit there).
+INT64_RANGE = (-(2**63), 2**63 - 1)
+#: contract roles (sismic's ``before``/``after``/``always``); ``__old__`` exists in the last two.
+CONTRACT_ROLES = ("before", "after", "always")
+
+
+@dataclass(frozen=True)
+class Typed:
+    """What the checker knows of an expression: its chart type and whether evaluating it twice is the
+    same as once (no navigation side effects; the C translator duplicates some operands)."""
+
+    type: ValueType
+    pure: bool = True
+
+
+_UNKNOWN = Typed("int")
+
+
+def _join(*types: ValueType) -> ValueType:
+    """Python's numeric promotion (bool < int < float), as :func:`generator.c_expressions.join`."""
+    best: ValueType = None
+    for t in types:
+        if t is not None and (best is None or _RANK[t] > _RANK[best]):
+            best = t
+    return best
+
+
+def _arith(*types: ValueType) -> ValueType:
+    return "float" if "float" in types else "int"
+
+
+def _is_zero(node: ast.expr) -> bool:
+    """``node`` is a literal zero (``0``, ``0.0``, ``-0``, ``False``)."""
+    while isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        node = node.operand
+    return isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and node.value == 0
+
+
 class _Checker:
-    def __init__(self, *, role: Role, element: str, file: str | None, line: int, scope: CodeScope) -> None:
+    """One walk over one piece of code: subset, Moore rule, names, and the rules of the C translation
+    (findings of kind ``c``: what ``generate`` refuses although sismic would run it)."""
+
+    def __init__(self, *, role: str, element: str, file: str | None, line: int, scope: CodeScope) -> None:
         self.role, self.scope, self.file, self.line = role, scope, file, line
-        self.element = f"{element} ({_ROLE_TEXT[role]})"
+        self.element = f"{element} ({_ROLE_TEXT.get(role, 'contract ' + role)})"
+        self.contract = role in CONTRACT_ROLES
         self.use = CodeUse()
 
     def report(self, node: ast.AST | None, kind: str, message: str, severity: str = "error") -> None:
@@ -153,31 +199,49 @@ class _Checker:
                     if len(node.targets) != 1
                     else f"assignment to {_construct(target)} is outside the C-translatable subset",
                 )
+                self.expr(node.value)
             else:
-                self.target(node.targets[0])
-            self.expr(node.value)
+                declared = self.target(node.targets[0])
+                self.narrowing(node, node.targets[0].id, self.expr(node.value).type, declared)
         elif isinstance(node, ast.AugAssign):
             if not isinstance(node.op, _BIN_OPS):
                 self.forbid(node.op)
             if isinstance(node.target, ast.Name):
-                self.target(node.target)
-                self.name(node.target)
+                declared = self.target(node.target)
+                current = self.name(node.target)
+                value = self.expr(node.value)
+                self.division(node.op, node.value, node)
+                result = "float" if isinstance(node.op, ast.Div) else _arith(current.type, value.type)
+                self.narrowing(node, node.target.id, result, declared)
             else:
                 self.forbid(node.target)
-            self.expr(node.value)
+                self.expr(node.value)
         elif isinstance(node, ast.If):
-            self.expr(node.test)
+            self.truth(node.test)
             for stmt in (*node.body, *node.orelse):
                 self.statement(stmt)
         elif isinstance(node, ast.Expr):
             if isinstance(node.value, ast.Call):
-                self.expr(node.value)
+                self.call(node.value, statement=True)
             else:
                 self.report(node, "subset", "an expression statement other than a call has no effect")
         elif not isinstance(node, ast.Pass):
             self.forbid(node)
 
-    def target(self, node: ast.Name) -> None:
+    def narrowing(self, node: ast.AST, name: str, value: ValueType, declared: ValueType) -> None:
+        """C variables keep their type; in Python an assignment can change it (generator rule)."""
+        if value is None or declared is None or _RANK[value] <= _RANK[declared]:
+            return
+        self.report(
+            node,
+            "c",
+            f"assigns a {value} expression to {declared} {name}: in Python the variable would become "
+            f"a {value}, a typed C variable cannot (declare it {value}, or convert with "
+            "math.floor/math.ceil)",
+        )
+
+    def target(self, node: ast.Name) -> ValueType:
+        """Check an assignment target; returns its declared type (``None`` if it has none)."""
         name = node.id
         decl = self.scope.declarations.get(name)
         if name in OUTPUTS:
@@ -189,7 +253,8 @@ class _Checker:
                     f"assigns output {name} outside 'on entry' (outputs depend only on "
                     "the active state: Moore machine, thesis 3.1)",
                 )
-        elif decl is not None:
+            return OUTPUTS[name].type
+        if decl is not None:
             self.use.assigned.add(name)
             if decl.kind == "parameter":
                 self.report(
@@ -197,7 +262,8 @@ class _Checker:
                     "assign",
                     f"assigns parameter {name}, which is read-only (a lower_case name declares a variable)",
                 )
-        elif name in INPUTS:
+            return decl.type
+        if name in INPUTS:
             self.report(node, "assign", f"assigns interface input {name}, which is read-only")
         else:
             self.report(
@@ -206,13 +272,18 @@ class _Checker:
                 f"assigns undeclared variable {name!r} (declare it in the "
                 "preamble as 'name: int|float|bool = literal')",
             )
+        return None
 
     # -- expressions ---------------------------------------------------------------------------
-    def name(self, node: ast.Name) -> None:
+    def name(self, node: ast.Name) -> Typed:
         name = node.id
-        if name in self.scope.declarations or name in INPUTS or name in OUTPUTS:
+        decl = self.scope.declarations.get(name)
+        if decl is not None or name in INPUTS or name in OUTPUTS:
             self.use.read.add(name)
-        elif name in self.scope.navigation or name in (
+            if decl is not None:
+                return Typed(decl.type)
+            return Typed((INPUTS.get(name) or OUTPUTS[name]).type)
+        if name in self.scope.navigation or name in (
             "abs",
             "min",
             "max",
@@ -221,8 +292,12 @@ class _Checker:
             "after",
             "idle",
             "send",
+            "sent",
+            "received",
         ):
             self.report(node, "subset", f"{name} can only be called, not used as a value")
+        elif name == "__old__":
+            self.report(node, "subset", "__old__ is only read as __old__.<name>")
         else:
             self.report(
                 node,
@@ -230,32 +305,47 @@ class _Checker:
                 f"name {name!r} is not declared (preamble declarations, "
                 "interface inputs/outputs and navigation functions are)",
             )
+        return _UNKNOWN
 
-    def expr(self, node: ast.expr) -> None:
+    def truth(self, node: ast.expr) -> Typed:
+        """``node`` where only its truth value matters (``and``/``or`` become C's ``&&``/``||``)."""
+        if isinstance(node, ast.BoolOp):
+            parts = [self.truth(v) for v in node.values]
+            return Typed("bool", all(p.pure for p in parts))
+        return self.expr(node)
+
+    def expr(self, node: ast.expr) -> Typed:  # noqa: C901 - one case per construct
         if isinstance(node, ast.Constant):
-            if isinstance(node.value, str):
-                self.report(
-                    node,
-                    "subset",
-                    f"string {node.value!r} outside active()/send() is outside the C-translatable subset",
-                )
-            elif not isinstance(node.value, (int, float, bool)):
-                self.report(node, "subset", f"constant {node.value!r} is outside the C-translatable subset")
-        elif isinstance(node, ast.Name):
-            self.name(node)
-        elif isinstance(node, ast.BinOp):
+            return self.constant(node)
+        if isinstance(node, ast.Name):
+            return self.name(node)
+        if isinstance(node, ast.BinOp):
             if not isinstance(node.op, _BIN_OPS):
                 self.report(node, "subset", f"{_construct(node.op)} is outside the C-translatable subset")
-            self.expr(node.left)
-            self.expr(node.right)
-        elif isinstance(node, ast.UnaryOp):
+            left, right = self.expr(node.left), self.expr(node.right)
+            self.division(node.op, node.right, node)
+            rtype = "float" if isinstance(node.op, ast.Div) else _arith(left.type, right.type)
+            return Typed(rtype, left.pure and right.pure)
+        if isinstance(node, ast.UnaryOp):
             if isinstance(node.op, ast.Invert):
                 self.report(node, "subset", "the ~ operator is outside the C-translatable subset")
-            self.expr(node.operand)
-        elif isinstance(node, ast.BoolOp):
-            for value in node.values:
-                self.expr(value)
-        elif isinstance(node, ast.Compare):
+            if isinstance(node.op, ast.Not):
+                return Typed("bool", self.truth(node.operand).pure)
+            inner = self.expr(node.operand)
+            return Typed("float" if inner.type == "float" else "int", inner.pure)
+        if isinstance(node, ast.BoolOp):
+            parts = [self.expr(v) for v in node.values]
+            if all(p.type == "bool" for p in parts):
+                return Typed("bool", all(p.pure for p in parts))
+            if not all(p.pure for p in parts[:-1]):
+                self.report(
+                    node,
+                    "c",
+                    "and/or used as a value evaluates its operands twice in C; "
+                    "operands with navigation side effects are not allowed there",
+                )
+            return Typed(_join(*(p.type for p in parts)), all(p.pure for p in parts))
+        if isinstance(node, ast.Compare):
             for op in node.ops:
                 if not isinstance(op, _CMP_OPS):
                     self.report(
@@ -263,18 +353,67 @@ class _Checker:
                         "subset",
                         f"comparison with {_construct(op)} is outside the C-translatable subset",
                     )
-            self.expr(node.left)
-            for comparator in node.comparators:
-                self.expr(comparator)
-        elif isinstance(node, ast.IfExp):
-            for part in (node.test, node.body, node.orelse):
-                self.expr(part)
-        elif isinstance(node, ast.Call):
-            self.call(node)
-        else:
-            self.forbid(node)
+            operands = [self.expr(node.left), *(self.expr(c) for c in node.comparators)]
+            if len(operands) > 2 and not all(o.pure for o in operands[1:-1]):
+                self.report(
+                    node,
+                    "c",
+                    "a chained comparison evaluates its middle operands twice in C; "
+                    "they must not call navigation functions with side effects",
+                )
+            return Typed("bool", all(o.pure for o in operands))
+        if isinstance(node, ast.IfExp):
+            test, body, orelse = self.truth(node.test), self.expr(node.body), self.expr(node.orelse)
+            return Typed(_join(body.type, orelse.type), test.pure and body.pure and orelse.pure)
+        if isinstance(node, ast.Call):
+            return self.call(node)
+        if isinstance(node, ast.Attribute) and self.contract:
+            return self.old(node)
+        self.forbid(node)
+        return _UNKNOWN
 
-    def call(self, node: ast.Call) -> None:
+    def constant(self, node: ast.Constant) -> Typed:
+        value = node.value
+        if isinstance(value, bool):
+            return Typed("bool")
+        if isinstance(value, int):
+            if not INT64_RANGE[0] <= value <= INT64_RANGE[1]:
+                self.report(
+                    node,
+                    "range",
+                    f"integer literal {value} does not fit in 64 bits (C int64_t: "
+                    f"{INT64_RANGE[0]}..{INT64_RANGE[1]})",
+                )
+            return Typed("int")
+        if isinstance(value, float):
+            return Typed("float")
+        if isinstance(value, str):
+            self.report(
+                node,
+                "subset",
+                f"string {value!r} outside active()/send() is outside the C-translatable subset",
+            )
+        else:
+            self.report(node, "subset", f"constant {value!r} is outside the C-translatable subset")
+        return _UNKNOWN
+
+    def division(self, op: ast.operator, divisor: ast.expr, node: ast.AST) -> None:
+        """A literal zero divisor: sismic raises ZeroDivisionError, the C would divide by zero."""
+        if isinstance(op, (ast.Div, ast.FloorDiv, ast.Mod)) and _is_zero(divisor):
+            self.report(node, "zero", "divides by a literal zero (sismic raises ZeroDivisionError)")
+
+    def old(self, node: ast.Attribute) -> Typed:
+        """``__old__.name`` in a postcondition or invariant: the value when the state was entered or the
+        transition started (sismic's contract context)."""
+        if not (isinstance(node.value, ast.Name) and node.value.id == "__old__"):
+            self.forbid(node)
+            return _UNKNOWN
+        if self.role == "before":
+            self.report(node, "subset", "__old__ exists only in 'after' and 'always' contracts")
+            return _UNKNOWN
+        return self.name(ast.Name(id=node.attr, ctx=ast.Load(), lineno=node.lineno))
+
+    def call(self, node: ast.Call, *, statement: bool = False) -> Typed:  # noqa: C901
         func = node.func
         if node.keywords or any(isinstance(a, ast.Starred) for a in node.args):
             self.report(node, "subset", "calls take positional arguments only")
@@ -282,47 +421,77 @@ class _Checker:
             if isinstance(func.value, ast.Name) and func.value.id == "math" and func.attr in MATH_FUNCTIONS:
                 self.use.uses_math = True
                 self.arity(node, f"math.{func.attr}", MATH_FUNCTIONS[func.attr])
-            else:
-                self.report(
-                    node,
-                    "subset",
-                    f"call of {ast.unparse(func)} is outside the C-translatable subset "
-                    f"(math functions: {', '.join(MATH_FUNCTIONS)})",
-                )
-            return self.args(node)
-        if not isinstance(func, ast.Name):
-            self.report(node, "subset", f"call of {_construct(func)} is outside the C-translatable subset")
-            return self.args(node)
-        name = func.id
-        if name in ("active", "send"):
-            self.sismic_call(node, name)
-            return None
-        if name in ("after", "idle"):
-            if self.role != "guard":
-                self.report(node, "subset", f"{name}() is only available in guards")
-            self.arity(node, name, 1)
-        elif name == "abs":
-            self.arity(node, name, 1)
-        elif name in ("min", "max"):
-            if len(node.args) < 2:
-                self.report(node, "subset", f"{name}() needs at least 2 arguments")
-        elif name in self.scope.navigation:
-            self.use.called.add(name)
-            arity = signature_arity(self.scope.navigation[name])
-            if arity is not None:
-                self.arity(node, name, arity)
-        else:
-            known = ", ".join(sorted(self.scope.navigation)) or "(none registered)"
+                if func.attr == "hypot":
+                    self.report(
+                        node,
+                        "c",
+                        "math.hypot is computed by CPython's own algorithm, which differs from "
+                        "libm's hypot in the last bit; write math.sqrt(x * x + y * y)",
+                    )
+                args = self.args(node)
+                rtype: ValueType = "int" if func.attr in ("floor", "ceil") else "float"
+                return Typed(rtype, all(a.pure for a in args))
             self.report(
                 node,
-                "undeclared",
-                f"call of unknown function {name!r} (allowed: abs, min, max, "
-                f"math.<fn>, active, after, idle, send, navigation functions: {known})",
+                "subset",
+                f"call of {ast.unparse(func)} is outside the C-translatable subset "
+                f"(math functions: {', '.join(MATH_FUNCTIONS)})",
             )
-        return self.args(node)
+            self.args(node)
+            return _UNKNOWN
+        if not isinstance(func, ast.Name):
+            self.report(node, "subset", f"call of {_construct(func)} is outside the C-translatable subset")
+            self.args(node)
+            return _UNKNOWN
+        name = func.id
+        if name in ("sent", "received") and self.contract:
+            self.event_name(node, name)
+            return Typed("bool")
+        if name in ("active", "send"):
+            self.sismic_call(node, name)
+            if name == "send" and not statement:
+                self.report(node, "subset", "send() is a statement, its value (None) cannot be used")
+                return Typed(None)
+            return Typed("bool")
+        if name in ("after", "idle"):
+            if self.role not in ("guard", *CONTRACT_ROLES):
+                self.report(node, "subset", f"{name}() is only available in guards")
+            self.arity(node, name, 1)
+            return Typed("bool", all(a.pure for a in self.args(node)))
+        args = self.args(node)
+        pure = all(a.pure for a in args)
+        if name == "abs":
+            self.arity(node, name, 1)
+            return Typed("float" if args and args[0].type == "float" else "int", pure)
+        if name in ("min", "max"):
+            if len(node.args) < 2:
+                self.report(node, "subset", f"{name}() needs at least 2 arguments")
+            return Typed(_arith(*(a.type for a in args)), pure)
+        if name in self.scope.navigation:
+            self.use.called.add(name)
+            signature = self.scope.navigation[name]
+            arity = signature_arity(signature)
+            if arity is not None:
+                self.arity(node, name, arity)
+            returns = str(getattr(signature, "returns", "float"))
+            rtype = returns if returns in _RANK else "float"  # type: ignore[assignment]
+            return Typed(rtype, pure and bool(getattr(signature, "pure", True)))
+        known = ", ".join(sorted(self.scope.navigation)) or "(none registered)"
+        self.report(
+            node,
+            "undeclared",
+            f"call of unknown function {name!r} (allowed: abs, min, max, "
+            f"math.<fn>, active, after, idle, send, navigation functions: {known})",
+        )
+        return _UNKNOWN
+
+    def event_name(self, node: ast.Call, name: str) -> None:
+        arg = node.args[0] if len(node.args) == 1 else None
+        if not (isinstance(arg, ast.Constant) and isinstance(arg.value, str)) or node.keywords:
+            self.report(node, "subset", f"{name}() takes exactly one string literal")
 
     def sismic_call(self, node: ast.Call, name: str) -> None:
-        if name == "send" and self.role == "guard":
+        if name == "send" and self.role not in ("action", "entry", "exit"):
             self.report(node, "subset", "send() is only available in actions")
         arg = node.args[0] if len(node.args) == 1 else None
         if not (isinstance(arg, ast.Constant) and isinstance(arg.value, str)):
@@ -346,15 +515,15 @@ class _Checker:
                 node, "call", f"{name}() takes {n} argument{'s' if n != 1 else ''}, got {len(node.args)}"
             )
 
-    def args(self, node: ast.Call) -> None:
-        for arg in node.args:
-            self.expr(arg.value if isinstance(arg, ast.Starred) else arg)
+    def args(self, node: ast.Call) -> list[Typed]:
+        return [self.expr(arg.value if isinstance(arg, ast.Starred) else arg) for arg in node.args]
 
 
 def check_code(
     code: str, *, role: Role, element: str, file: str | None, line: int, scope: CodeScope
 ) -> CodeUse:
-    """Check one guard (``role="guard"``) or action against the subset and the Moore rule.
+    """Check one guard (``role="guard"``), action or contract condition (``before``/``after``/``always``)
+    against the subset and the Moore rule.
 
     :param element: the state or transition, e.g. ``transition Drive -> Test for Hill``; findings name
         ``element (role)``.
@@ -365,9 +534,9 @@ def check_code(
     line += len(code) - len(code.lstrip("\n")) if code.strip() else 0
     checker = _Checker(role=role, element=element, file=file, line=line, scope=scope)
     try:
-        tree = ast.parse(code.strip(), mode="eval" if role == "guard" else "exec")
+        tree = ast.parse(code.strip(), mode="exec" if role in _STATEMENT_ROLES else "eval")
     except SyntaxError as exc:
-        what = "an expression" if role == "guard" else "statements"
+        what = "statements" if role in _STATEMENT_ROLES else "an expression"
         checker.report(None, "syntax", f"invalid Python ({exc.msg}); expected {what}")
         checker.use.findings[-1] = Finding(
             "syntax",
@@ -379,7 +548,7 @@ def check_code(
         )
         return checker.use
     if isinstance(tree, ast.Expression):
-        checker.expr(tree.body)
+        checker.truth(tree.body)
     else:
         for stmt in cast(ast.Module, tree).body:  # mode="exec" parses to a Module
             checker.statement(stmt)
@@ -387,7 +556,8 @@ def check_code(
 
 
 def check_chart_code(model: ChartModel, *, navigation: Mapping[str, object]) -> tuple[list[Finding], CodeUse]:
-    """Check every guard and action of ``model``; returns all findings and the merged name use."""
+    """Check every guard, action and contract condition of ``model``; returns all findings and the
+    merged name use (contracts only read: they add nothing to it)."""
     scope = CodeScope(
         declarations=model.declarations,
         navigation=navigation,
@@ -403,4 +573,14 @@ def check_chart_code(model: ChartModel, *, navigation: Mapping[str, object]) -> 
         total.called |= use.called
         total.sent |= use.sent
         total.uses_math |= use.uses_math
+    for element, role, code, line, file in model.iter_contracts():
+        use = check_code(code, role=role, element=element, file=file, line=line, scope=scope)  # type: ignore[arg-type]
+        # a contract is never translated to C: only the subset and names matter (issue 12 item 1)
+        total.findings += [f for f in use.findings if f.kind != "c"]
+        total.uses_math |= use.uses_math
     return total.findings, total
+
+
+def contract_findings(findings: list[Finding]) -> list[Finding]:
+    """The findings of contract conditions among ``findings`` (their element ends in ``(contract …)``)."""
+    return [f for f in findings if " (contract " in f.element]

@@ -22,9 +22,17 @@ from ruamel.yaml.comments import CommentedMap
 
 from hillclimb.errors import ChartError
 from statecharts.declarations import apply_params, merge_declarations, parse_preamble
-from statecharts.expressions import check_chart_code
+from statecharts.expressions import check_chart_code, contract_findings
 from statecharts.interface import INPUTS, OUTPUTS
-from statecharts.model import ChartModel, Contracts, Declaration, StateKind, StateModel, TransitionModel
+from statecharts.model import (
+    ChartModel,
+    Contracts,
+    Declaration,
+    Finding,
+    StateKind,
+    StateModel,
+    TransitionModel,
+)
 from statecharts.yaml_source import (
     checked_mapping,
     code_line,
@@ -82,6 +90,8 @@ class _Build:
     aliases: dict[str, dict[str, str]] = field(default_factory=dict)
     including: tuple[Path, ...] = ()
     lenient: bool = False
+    #: problems collected instead of raised (``lenient``), see :attr:`ChartModel.load_findings`.
+    findings: list[Finding] = field(default_factory=list)
 
 
 def _chart_root(path: Path, build: _Build) -> tuple[CommentedMap, CommentedMap]:
@@ -99,7 +109,10 @@ def _chart_root(path: Path, build: _Build) -> tuple[CommentedMap, CommentedMap]:
     preamble = scalar_text(chart, "preamble", "statechart", file=path)
     if preamble is not None:
         decls = parse_preamble(
-            chart["preamble"], file=str(path), line=code_line(chart, "preamble"), lenient=build.lenient
+            chart["preamble"],
+            file=str(path),
+            line=code_line(chart, "preamble"),
+            findings=build.findings if build.lenient else None,
         )
         merge_declarations(build.declarations, decls)
     return chart, chart["root state"]
@@ -343,9 +356,15 @@ def load_chart(
     :param params: ``--param`` overrides, ``{NAME: VALUE-string}``, parsed by the declared type.
     :param navigation: registry of navigation functions (name → signature) the chart may call;
         default :func:`default_navigation`.
-    :param lenient: do not raise for code outside the subset or Moore violations (``hillclimb check``
-        reports them as findings); structural errors still raise.
+    :param lenient: do not raise for code outside the subset, Moore violations or preamble statements
+        that are not declarations: collect them in :attr:`ChartModel.load_findings` (``hillclimb
+        check``/``render`` report them). Structural errors still raise, and so does any contract
+        condition outside the subset: sismic would evaluate it (issue 12 item 1), so no command
+        accepts it.
     :raises ChartError: malformed YAML/structure, bad declaration, code outside the subset, Moore violation.
+
+    Rules of the C translation only (findings of kind ``c``, :mod:`statecharts.translatable`) never
+    raise here: sismic runs such charts; ``generate`` and ``check`` refuse them.
     :raises ParameterError: unknown parameter, badly typed value or value outside its range.
     """
     path = Path(path)
@@ -369,8 +388,11 @@ def load_chart(
     findings, use = check_chart_code(
         model, navigation=default_navigation() if navigation is None else navigation
     )
+    for finding in contract_findings(findings):
+        if finding.severity == "error":
+            raise finding.to_error()
     for finding in findings:
-        if finding.severity == "error" and not lenient:
+        if finding.severity == "error" and finding.kind != "c" and not lenient:
             raise finding.to_error()
     return replace(
         model,
@@ -379,4 +401,5 @@ def load_chart(
         outputs_used=frozenset(use.assigned & OUTPUTS.keys()),
         navigation_used=frozenset(use.called),
         uses_math=use.uses_math,
+        load_findings=tuple(build.findings),
     )

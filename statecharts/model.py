@@ -235,6 +235,10 @@ class ChartModel:
     outputs_used: frozenset[str] = frozenset()
     navigation_used: frozenset[str] = frozenset()
     uses_math: bool = False
+    #: problems the loader found and (collecting, ``lenient=True``) did not raise: preamble statements
+    #: outside the declarations, code outside the subset; :func:`statecharts.analysis.check_model`
+    #: reports them.
+    load_findings: tuple[Finding, ...] = ()
     _by_source: Mapping[str, tuple[TransitionModel, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -296,6 +300,20 @@ class ChartModel:
                 yield t.describe(), "guard", t.guard, t.code_lines.get("guard", t.line), t.file
             if t.action:
                 yield t.describe(), "action", t.action, t.code_lines.get("action", t.line), t.file
+
+    def iter_contracts(self) -> Iterator[tuple[str, str, str, int, str]]:
+        """Every contract condition as ``(element, role, code, line, file)``; ``role`` is ``before``,
+        ``after`` or ``always`` (sismic's precondition, postcondition, invariant)."""
+        owners: list[tuple[str, Contracts]] = [(f"state {s.name}", s.contracts) for s in self.states.values()]
+        owners += [(t.describe(), t.contracts) for t in self.transitions]
+        for element, contracts in owners:
+            for role, conditions in (
+                ("before", contracts.preconditions),
+                ("after", contracts.postconditions),
+                ("always", contracts.invariants),
+            ):
+                for c in conditions:
+                    yield element, role, c.code, c.line, c.file
 
     def machine(self, name: str) -> ChartModel:
         """The sub-chart rooted at compound state ``name`` (for ``render --machine``).

@@ -75,7 +75,7 @@ def test_preamble_allows_only_declarations() -> None:
     with pytest.raises(ChartError) as err:
         load_chart(chart("bad_preamble"))
     assert err.value.location.line == 5
-    assert "only declarations 'NAME: int|float|bool = literal' are allowed, found 'import math'" in str(
+    assert "or 'name = literal' are allowed, found 'import math'" in str(
         err.value
     )
 
@@ -87,7 +87,7 @@ def test_preamble_allows_only_declarations() -> None:
         ("X: int = 1.5", "declaration of X: 1.5 is not a int"),
         ("X: int = 2 * 3", "declaration of X: value must be a literal, not '2 * 3'"),
         ("X: int = 600  # [1, 500]", "declaration of X: default 600 is outside its range [1, 500]"),
-        ("x = 1", "only declarations 'NAME: int|float|bool = literal' are allowed, found 'x = 1'"),
+        ("x = [1]", "or 'name = literal' are allowed, found 'x = [1]'"),
     ],
 )
 def test_bad_declarations(tmp_path: Path, line: str, message: str) -> None:

@@ -27,8 +27,9 @@ def only(name: str, kind: str) -> Finding:
 
 def test_unreachable_state() -> None:
     f = only("defect_unreachable", "unreachable")
+    # a design defect sismic and the C both run: a warning (check exit 0 <=> generate succeeds)
     assert (f.severity, f.element, f.line, f.message) == (
-        "error",
+        "warning",
         "state Orphan",
         11,
         "unreachable from the initial configuration",
@@ -37,13 +38,13 @@ def test_unreachable_state() -> None:
 
 def test_trap_state() -> None:
     f = only("defect_trap", "trap")
-    assert (f.severity, f.element, f.line) == ("error", "state Stuck", 13)
+    assert (f.severity, f.element, f.line) == ("warning", "state Stuck", 13)
     assert f.message == "trap state: no final state can be reached from it"
 
 
 def test_guard_overlap_with_witness() -> None:
     f = only("defect_overlap", "overlap")
-    assert f.severity == "error"
+    assert f.severity == "warning"
     assert f.element == "transition Drive -> Turn and transition Drive -> Backup"
     assert f.line == 13
     # the high-priority Drive -> Done does not conflict; the witness satisfies both guards
@@ -93,16 +94,27 @@ def test_sismic_style_examples() -> None:
 
 
 def test_clean_chart_has_no_findings() -> None:
-    assert findings("search_machine") == []
+    controller = Path(__file__).parents[1] / "statecharts" / "charts" / "controller.yaml"
+    assert check_model(load_chart(controller)) == []
+
+
+def test_sub_chart_without_grid_parameters_cannot_generate() -> None:
+    # the search machine alone calls the navigation functions without the grid's parameters
+    (f,) = findings("search_machine")
+    assert (f.kind, f.severity, f.element) == ("c", "error", "preamble")
+    assert "need the number parameter(s) GRID_CELLS, CELL_SIZE" in f.message
 
 
 def test_cli_json_and_exit_status(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["check", str(CHARTS / "defect_trap.yaml"), "--json"]) == 1
+    assert main(["check", str(CHARTS / "defect_trap.yaml"), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert (report["errors"], report["warnings"]) == (0, 1)
+    assert main(["check", str(CHARTS / "defect_trap.yaml"), "--json", "--strict"]) == 1
     report = json.loads(capsys.readouterr().out)
     assert report["errors"] == 1
     assert report["findings"][0] == {
         "kind": "trap",
-        "severity": "error",
+        "severity": "warning",
         "element": "state Stuck",
         "file": str(CHARTS / "defect_trap.yaml"),
         "line": 13,

@@ -122,10 +122,15 @@ def test_float_output_in_entry_is_rejected(tmp_path: Path) -> None:
         generate(path, tmp_path / "out")
 
 
-def test_history_without_memory_is_rejected(tmp_path: Path) -> None:
+def test_history_without_memory_entered_first_is_rejected(tmp_path: Path) -> None:
+    # B -> H enters the history before A was ever exited: sismic 1.6.14 has no memory to restore
     path = _chart(
         tmp_path,
         """\
+        - name: B
+          transitions:
+            - target: H
+              guard: bumpLeft
         - name: A
           initial: a
           states:
@@ -133,9 +138,34 @@ def test_history_without_memory_is_rejected(tmp_path: Path) -> None:
               type: shallow history
             - name: a
         """,
+    ).read_text()
+    chart = tmp_path / "first.yaml"
+    chart.write_text(path.replace("initial: A", "initial: B", 1))
+    with pytest.raises(GenerationError, match="can be entered before A was ever exited"):
+        generate(chart, tmp_path / "out")
+
+
+def test_history_without_memory_entered_only_after_exit_is_generated(tmp_path: Path) -> None:
+    # every way into H leaves A first (a -> B exits A), so sismic always has a memory: accepted
+    path = _chart(
+        tmp_path,
+        """\
+        - name: A
+          initial: a
+          states:
+            - name: H
+              type: deep history
+            - name: a
+              transitions:
+                - target: B
+                  guard: bumpLeft
+        - name: B
+          transitions:
+            - target: H
+              guard: bumpRight
+        """,
     )
-    with pytest.raises(GenerationError, match="history state needs 'memory"):
-        generate(path, tmp_path / "out")
+    assert any(p.name == "hc_statechart.c" for p in generate(path, tmp_path / "out"))
 
 
 def test_more_parallel_leaves_than_the_outputs_hold_is_rejected(tmp_path: Path) -> None:

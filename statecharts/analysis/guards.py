@@ -250,7 +250,8 @@ def _solve(encoder: GuardEncoder, *claims: z3.BoolRef) -> z3.ModelRef | None | b
 
 
 def guard_findings(model: ChartModel, *, navigation: Mapping[str, object]) -> list[Finding]:
-    """Never-true guards (warnings) and overlapping guards without priority between them (errors)."""
+    """Never-true guards and overlapping guards without priority between them (warnings: sismic raises
+    NonDeterminismError when they meet, and the generated C reports the same)."""
     encoder = GuardEncoder(model, navigation)
     guards: dict[int, z3.BoolRef | None] = {}
     findings: list[Finding] = []
@@ -272,13 +273,23 @@ def guard_findings(model: ChartModel, *, navigation: Mapping[str, object]) -> li
                 )
             )
     for state in model.states:
-        for a, b in combinations(model.transitions_from(state), 2):
+        mine = model.transitions_from(state)
+        for a, b in combinations(mine, 2):
             if a.event != b.event or a.priority != b.priority:
                 continue
             ga, gb = guards[a.index], guards[b.index]
             if ga is None or gb is None:
                 continue
-            result = _solve(encoder, ga, gb)
+            # sismic selects per source: eventless transitions first, then the highest priority class
+            # with an enabled transition; a pair can only clash when none of those is enabled
+            preempting = [
+                guards[c.index]
+                for c in mine
+                if (c.event is None and a.event is not None)
+                or (c.event == a.event and c.priority > a.priority)
+            ]
+            blocked = [z3.Not(g) for g in preempting if g is not None]
+            result = _solve(encoder, ga, gb, *blocked)
             if isinstance(result, z3.ModelRef):
                 names = _names(a.guard) | _names(b.guard)
                 witness = {k: v for k, v in _witness(result, encoder).items() if k in names}
@@ -287,14 +298,18 @@ def guard_findings(model: ChartModel, *, navigation: Mapping[str, object]) -> li
 
 
 def _overlap(a: TransitionModel, b: TransitionModel, witness: dict[str, object]) -> Finding:
-    shown = ", ".join(f"{k}={v}" for k, v in witness.items())
+    shown = (
+        "e.g. " + ", ".join(f"{k}={v}" for k, v in witness.items())
+        if witness
+        else "whatever the inputs (neither guard reads a variable)"
+    )
     return Finding(
         "overlap",
-        "error",
+        "warning",
         f"{a.describe()} and {b.describe()}",
         b.file,
         b.line,
         f"guards {a.guard or 'True'!r} (line {a.line}) and {b.guard or 'True'!r} can be true together "
-        f"with no priority between them (sismic raises NonDeterminismError), e.g. {shown}",
+        f"with no priority between them (sismic raises NonDeterminismError, the C reports it), {shown}",
         witness,
     )

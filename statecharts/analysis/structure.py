@@ -42,20 +42,27 @@ def state_graph(model: ChartModel) -> nx.DiGraph:
 
 
 def structure_findings(model: ChartModel) -> list[Finding]:
-    """Bad initials and history memories, unreachable states, trap states, unused history states."""
+    """Bad initials and history memories (errors: sismic refuses the chart), compound states entered
+    with no initial, unreachable states, trap states, unused history states (warnings: sismic and the
+    C run such charts)."""
     findings: list[Finding] = []
+    g = state_graph(model)
+    reached = nx.descendants(g, ("in", model.root)) | {("in", model.root)}
     for s in model.states.values():
         if s.kind == "compound" and s.initial is None:
-            findings.append(
-                Finding(
-                    "initial",
-                    "error",
-                    f"state {s.name}",
-                    s.file,
-                    s.line,
-                    f"compound state has no 'initial' (children: {', '.join(s.children)})",
+            if ("in", s.name) in reached:
+                # sismic's stabilisation enters nothing then: the compound stays a leaf of the configuration
+                findings.append(
+                    Finding(
+                        "initial",
+                        "warning",
+                        f"state {s.name}",
+                        s.file,
+                        s.line,
+                        "compound state has no 'initial' but can be entered as a whole; sismic then "
+                        f"stays in it with none of its children ({', '.join(s.children)}) active",
+                    )
                 )
-            )
         elif s.kind == "compound" and s.initial not in s.children:
             findings.append(
                 Finding(
@@ -80,14 +87,12 @@ def structure_findings(model: ChartModel) -> list[Finding]:
                         f"memory {s.memory!r} is not a state of {s.parent}",
                     )
                 )
-    g = state_graph(model)
-    reached = nx.descendants(g, ("in", model.root)) | {("in", model.root)}
     for s in model.states.values():
         if ("at", s.name) not in reached and not s.is_history:
             findings.append(
                 Finding(
                     "unreachable",
-                    "error",
+                    "warning",
                     f"state {s.name}",
                     s.file,
                     s.line,
@@ -95,31 +100,34 @@ def structure_findings(model: ChartModel) -> list[Finding]:
                 )
             )
     finals = {("at", s.name) for s in model.states.values() if s.kind == "final"}
-    for s in model.states.values():
-        if s.kind != "basic" or ("at", s.name) not in reached:
-            continue
-        if not finals:
-            findings.append(
-                Finding(
-                    "trap",
-                    "warning",
-                    f"state {s.name}",
-                    s.file,
-                    s.line,
-                    "no final state can be reached (the chart has no final state)",
-                )
+    if not finals:
+        # a reactive chart (no final state) runs forever by design: one note for the chart, not per state
+        root = model.states[model.root]
+        findings.append(
+            Finding(
+                "trap",
+                "warning",
+                f"state {root.name}",
+                root.file,
+                root.line,
+                "no final state can be reached (the chart has no final state: it is reactive)",
             )
-        elif not finals & nx.descendants(g, ("at", s.name)):
-            findings.append(
-                Finding(
-                    "trap",
-                    "error",
-                    f"state {s.name}",
-                    s.file,
-                    s.line,
-                    "trap state: no final state can be reached from it",
+        )
+    else:
+        for s in model.states.values():
+            if s.kind != "basic" or ("at", s.name) not in reached:
+                continue
+            if not finals & nx.descendants(g, ("at", s.name)):
+                findings.append(
+                    Finding(
+                        "trap",
+                        "warning",
+                        f"state {s.name}",
+                        s.file,
+                        s.line,
+                        "trap state: no final state can be reached from it",
+                    )
                 )
-            )
     targets = {t.target for t in model.transitions}
     for s in model.states.values():
         if s.is_history and s.name not in targets:
