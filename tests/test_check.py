@@ -130,3 +130,61 @@ def test_cli_malformed_yaml_is_one_line(capsys: pytest.CaptureFixture[str]) -> N
     err = capsys.readouterr().err
     assert err.startswith(f"error: {CHARTS / 'bad_yaml.yaml'}:8: invalid YAML")
     assert len(err.strip().splitlines()) == 1
+
+
+def _write(tmp_path: Path, root: str) -> Path:
+    path = tmp_path / "c.yaml"
+    path.write_text("statechart:\n  name: c\n  root state:\n" + root)
+    return path
+
+
+def _priority_chart(tmp_path: Path, high: str) -> Path:
+    return _write(
+        tmp_path,
+        "    name: root\n    initial: a\n    states:\n      - name: a\n        transitions:\n"
+        f"          - target: b\n{high}            priority: high\n"
+        "          - target: c\n            priority: low\n"
+        "          - target: d\n            priority: low\n"
+        "      - name: b\n      - name: c\n      - name: d\n",
+    )
+
+
+def test_a_higher_priority_transition_that_always_wins_is_no_overlap(tmp_path: Path) -> None:
+    # sismic's tests/yaml/priority.yaml: the 'high' eventless transition with no guard always wins
+    path = _priority_chart(tmp_path, "")
+    assert [f for f in check_model(load_chart(path)) if f.kind == "overlap"] == []
+    # when it can be disabled the two low ones clash whatever the inputs, and the message says so
+    path = _priority_chart(tmp_path, "            guard: bumpLeft\n")
+    (f,) = [f for f in check_model(load_chart(path)) if f.kind == "overlap"]
+    assert f.witness == {}
+    assert f.message.endswith("the C reports it), whatever the inputs (neither guard reads a variable)")
+
+
+def test_compound_without_initial_is_what_sismic_does(tmp_path: Path) -> None:
+    # entered only through its children (sismic's elevator: 'moving'): nothing to report
+    inner = (
+        "      - name: M\n        states:\n          - name: m1\n            transitions:\n"
+        "              - target: m2\n                guard: bumpLeft\n          - name: m2\n"
+    )
+    path = _write(
+        tmp_path,
+        "    name: root\n    initial: A\n    states:\n      - name: A\n        transitions:\n"
+        "          - target: m1\n            guard: wall\n" + inner,
+    )
+    assert [f for f in check_model(load_chart(path)) if f.kind == "initial"] == []
+    # entered as a whole: sismic enters no child, a warning says so (the chart still generates)
+    path.write_text(path.read_text().replace("target: m1", "target: M"))
+    (f,) = [f for f in check_model(load_chart(path)) if f.kind == "initial"]
+    assert (f.severity, f.element) == ("warning", "state M")
+    assert "sismic then stays in it with none of its children (m1, m2) active" in f.message
+
+
+def test_a_reactive_chart_gets_one_warning(tmp_path: Path) -> None:
+    path = _write(
+        tmp_path,
+        "    name: root\n    initial: A\n    states:\n      - name: A\n        transitions:\n"
+        "          - target: B\n            event: go\n      - name: B\n        transitions:\n"
+        "          - target: A\n            event: go\n",
+    )
+    traps = [f for f in check_model(load_chart(path)) if f.kind == "trap"]
+    assert [(f.severity, f.element) for f in traps] == [("warning", "state root")]

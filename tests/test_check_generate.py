@@ -1,0 +1,88 @@
+"""``hillclimb check`` reports exactly what ``hillclimb generate`` refuses (issue 10 item 1, issue 12
+item 5): check exit 0 <=> generate succeeds, on every chart of the fixtures and the thesis charts."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from generator.generate import generate
+from hillclimb.errors import HillclimbError
+from statecharts.analysis import check_model
+from statecharts.loader import load_chart
+
+REPO = Path(__file__).resolve().parent.parent
+CHARTS = sorted(
+    [*(REPO / "tests" / "fixtures").rglob("*.yaml"), *(REPO / "tests" / "fixtures").rglob("*.yml")]
+) + sorted((REPO / "statecharts" / "charts").glob("*.yaml"))
+
+
+def _check_passes(path: Path) -> bool:
+    try:
+        findings = check_model(load_chart(path, lenient=True))
+    except HillclimbError:
+        return False  # check exits 2 with the loader's message
+    return not any(f.severity == "error" for f in findings)
+
+
+def _generates(path: Path, out: Path) -> tuple[bool, str]:
+    try:
+        generate(path, out)
+    except HillclimbError as exc:
+        return False, exc.describe()
+    return True, ""
+
+
+@pytest.mark.parametrize("path", CHARTS, ids=lambda p: str(p.relative_to(REPO)))
+def test_check_passes_exactly_when_generate_succeeds(path: Path, tmp_path: Path) -> None:
+    generated, why = _generates(path, tmp_path / "out")
+    assert _check_passes(path) == generated, why or "check reports an error generate does not refuse"
+
+
+def _chart(tmp_path: Path, code: str, *, key: str = "guard", preamble: str = "x: float = 0.0") -> Path:
+    path = tmp_path / "c.yaml"
+    path.write_text(
+        "statechart:\n  name: c\n  preamble: |\n    " + preamble + "\n  root state:\n    name: r\n"
+        "    initial: A\n    states:\n      - name: A\n        transitions:\n          - target: B\n"
+        f"            {key}: {code}\n      - name: B\n"
+    )
+    return path
+
+
+@pytest.mark.parametrize(
+    ("key", "code", "kind", "message"),
+    [
+        ("guard", "x > 99999999999999999999", "range", "integer literal 99999999999999999999 does not fit"),
+        ("guard", "x / 0 > 1", "zero", "divides by a literal zero"),
+        ("guard", "x // -0.0 > 1", "zero", "divides by a literal zero"),
+        ("action", "x = 1 / 0", "zero", "divides by a literal zero"),
+        ("action", "x %= 0", "zero", "divides by a literal zero"),
+        ("action", "n = x", "c", "assigns a float expression to int n"),
+        ("action", "x = math.hypot(x, x)", "c", "math.hypot is computed by CPython's own algorithm"),
+    ],
+)
+def test_check_catches_what_the_compiler_refuses(
+    tmp_path: Path, key: str, code: str, kind: str, message: str
+) -> None:
+    path = _chart(tmp_path, code, key=key, preamble="x: float = 0.0\n    n: int = 0")
+    errors = [f for f in check_model(load_chart(path, lenient=True)) if f.severity == "error"]
+    assert [(f.kind, f.line) for f in errors] == [(kind, 13)]
+    assert message in errors[0].message
+    with pytest.raises(HillclimbError):
+        generate(path, tmp_path / "out")
+
+
+def test_plain_sismic_preamble_literals_are_typed_declarations(tmp_path: Path) -> None:
+    path = tmp_path / "c.yaml"
+    path.write_text(
+        "statechart:\n  name: c\n  preamble: |\n    x = 0\n    limit = 2.5\n    flag = False\n"
+        "  root state:\n    name: r\n    on entry: |\n      x = x + 1\n      flag = limit > x\n"
+    )
+    model = load_chart(path)
+    assert {n: (d.type, d.value) for n, d in model.declarations.items()} == {
+        "x": ("int", 0),
+        "limit": ("float", 2.5),
+        "flag": ("bool", False),
+    }
+    assert _check_passes(path) and _generates(path, tmp_path / "out")[0]
