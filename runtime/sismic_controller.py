@@ -34,7 +34,7 @@ from sismic.model import Event, Transition
 from runtime.navigation import Navigation
 from sim.interface import INPUTS_DTYPE, PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH
 from statecharts.loader import load_chart
-from statecharts.to_sismic import to_sismic
+from statecharts.to_sismic import to_sismic, transition_labels
 
 MATH = SimpleNamespace(**{name: getattr(math, name) for name in (
     "sqrt", "sin", "cos", "tan", "atan2", "fabs", "floor", "ceil", "fmod", "radians", "degrees", "hypot",
@@ -113,6 +113,7 @@ class SismicController:
         self.period_s = float(period_s)
         self.model = load_chart(chart if chart is not None else DEFAULT_CHART, params=dict(params or {}))
         self.statechart = to_sismic(self.model)
+        self._labels = transition_labels(self.model, self.statechart)  # trace labels, with ordinals
         self._climb, self._done = climb_state, done_state
         self._fields = [f for f in INPUTS_DTYPE.names or () if f in self.model.inputs_used]
         zeros = dict.fromkeys(INPUTS_DTYPE.names or (), 0)
@@ -158,7 +159,7 @@ class SismicController:
             if macro is None:
                 self._fired[i] = ""
                 continue
-            self._fired[i] = ";".join(f"{s.transition.source}->{s.transition.target or ''}"
+            self._fired[i] = ";".join(self._labels[id(s.transition)]
                                       for s in macro.steps if s.transition is not None)
             self._states[i] = None
             self._read_outputs(i)
@@ -181,7 +182,8 @@ class SismicController:
         return out
 
     def fired(self) -> list[str]:
-        """Transitions of the last macro step per robot, ``source->target`` joined by ``;``."""
+        """Transitions of the last macro step per robot, their trace labels (``source->target``,
+        ``#n`` when several share source and target) joined by ``;``."""
         return list(self._fired)
 
     # -- helpers ---------------------------------------------------------------------------------

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any, SupportsFloat, cast
 
 from runtime.heading import direction_index, wrap180
+from statecharts.model import split_label
 
 CHART = Path(__file__).resolve().parent.parent / "statecharts" / "charts" / "controller.yaml"
 PAUSE_STATES = frozenset({"Paused Held", "Paused Ready", "Resuming"})
@@ -54,7 +55,7 @@ class TraceView:
         self.time = [float(t) for t in trace.time]
         self.states: list[str] = trace.states()
         self.fired: list[list[tuple[str, str]]] = [
-            [tuple(t.split("->", 1)) for t in f.split(";")] if f else [] for f in trace.transitions()]
+            [split_label(t)[:2] for t in f.split(";")] if f else [] for f in trace.transitions()]
         self.left = [int(v) for v in trace.left]
         self.right = [int(v) for v in trace.right]
         self.phase = [int(v) for v in trace.phase]

@@ -1,10 +1,15 @@
 """State and transition coverage of a chart over recorded traces (``hillclimb coverage``).
 
-A trace gives per tick the active configuration label (active leaf states joined by ``+``) and the
-fired transitions (``source->target``, internal ``source->``, joined by ``;``), see
-:class:`sim.trace.Trace` and :meth:`sim.interface.Controller.states`. A state is covered when it (or,
-for a composite state, one of its descendants) was active in some tick; a transition when its label
-fired. Transitions sharing a label (same source and target) are covered together.
+A trace gives per tick the active configuration label (active leaf states joined by ``+``) after that
+tick's step and the fired transitions (``source->target``, internal ``source->``, ``#n`` appended when
+several transitions share source and target: :attr:`~statecharts.model.TransitionModel.label`; joined
+by ``;``), see :class:`sim.trace.Trace` and :meth:`sim.interface.Controller.states`.
+
+A state is covered when it (or, for a composite state, one of its descendants) was active: after some
+tick's step, in the initial configuration (which every trace starts from but records no tick of: the
+first step's source states), or as the source of a fired transition. A transition is covered when its
+label fired. Traces written before labels had ``#n`` name a shared pair without it; such a label
+covers every transition of that pair (the old, ambiguous reading).
 """
 
 from __future__ import annotations
@@ -25,11 +30,13 @@ class ChartCoverage:
     model: ChartModel
     state_ticks: dict[str, int]
     transition_fired: dict[int, int]
+    #: states known active without a recorded tick (initial configuration, sources of fired transitions)
+    visited: frozenset[str] = frozenset()
 
     @property
     def states(self) -> dict[str, bool]:
         """State name → covered, for the non-pseudo states."""
-        return {n: self.state_ticks[n] > 0 for n in self.state_ticks}
+        return {n: self.state_ticks[n] > 0 or n in self.visited for n in self.state_ticks}
 
     @property
     def transitions(self) -> dict[int, bool]:
@@ -43,14 +50,15 @@ class ChartCoverage:
     def table(self) -> str:
         """Plain-text report: one line per state and transition, then the totals."""
         lines = ["states                                  ticks"]
+        covered = self.states
         for name, ticks in self.state_ticks.items():
             depth = len(self.model.ancestors(name))
-            mark = " " if ticks else "✗"
+            mark = " " if covered[name] else "✗"
             lines.append(f"{mark} {'  ' * depth}{name:<{36 - 2 * depth}} {ticks:>7}")
         lines.append("transitions                             fired")
         for t in self.model.transitions:
             fired = self.transition_fired[t.index]
-            lines.append(f"{' ' if fired else '✗'} {t.label:<36} {fired:>7}")
+            lines.append(f"{' ' if fired else '✗'} {t.display:<36} {fired:>7}")
         s, tr = self.ratio()
         n_s, n_t = sum(self.states.values()), sum(self.transitions.values())
         lines.append(
@@ -81,10 +89,12 @@ def coverage_from_labels(
             active |= {leaf, *model.ancestors(leaf)}
         for name in active:
             ticks[name] += count
-    by_label: dict[str, list[int]] = {}
+    by_label: dict[str, list[int]] = {t.label: [t.index] for t in model.transitions}
     for t in model.transitions:
-        by_label.setdefault(t.label, []).append(t.index)
+        if t.ordinal:  # an old trace's label of a shared pair
+            by_label.setdefault(f"{t.source}->{t.target or ''}", []).append(t.index)
     fired_count = {t.index: 0 for t in model.transitions}
+    visited: set[str] = set(initial_configuration(model))
     for label, count in Counter(fired).items():
         for one in filter(None, label.split(";")):
             if one not in by_label:
@@ -95,7 +105,30 @@ def coverage_from_labels(
                 )
             for index in by_label[one]:
                 fired_count[index] += count
-    return ChartCoverage(model, ticks, fired_count)
+                src = model.transitions[index].source
+                visited |= {src, *model.ancestors(src)}
+    return ChartCoverage(model, ticks, fired_count, frozenset(visited))
+
+
+def initial_configuration(model: ChartModel) -> list[str]:
+    """The states sismic (and the C) enter at initialisation, before any recorded tick: the root, each
+    compound state's initial, every region of an orthogonal state (history states are pseudo-states
+    and enter their memory, which is their default here)."""
+    out: list[str] = []
+    todo = [model.root]
+    while todo:
+        name = todo.pop()
+        state = model.states[name]
+        if state.is_history:
+            if state.memory is not None:
+                todo.append(state.memory)
+            continue
+        out.append(name)
+        if state.kind == "compound" and state.initial is not None:
+            todo.append(state.initial)
+        elif state.kind == "orthogonal":
+            todo.extend(state.children)
+    return out
 
 
 def coverage_from_traces(model: ChartModel, paths: Iterable[str | Path]) -> ChartCoverage:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ast
 import io
+import math
 import re
 import tokenize
 from collections.abc import Mapping
@@ -205,7 +206,10 @@ def _parse_value(text: str, ctype: str) -> Value:
         raise ValueError
     if ctype == "int":
         return int(text)
-    return float(text)
+    value = float(text)
+    if math.isnan(value):  # no C literal, and every comparison with it is false
+        raise ValueError
+    return value
 
 
 def apply_params(decls: dict[str, Declaration], params: Mapping[str, str], *, file: str) -> None:

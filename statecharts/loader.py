@@ -14,6 +14,7 @@ read the version with ``importlib.metadata.version("sismic")``. Its BDD step pat
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -373,6 +374,13 @@ def load_chart(
     root_name = _state(root, parent=None, file=path, line=yaml_line(chart, "root state"), build=build)
     _check_structure(build)
     apply_params(build.declarations, dict(params or {}), file=str(path))
+    pairs = Counter((t["source"], t["target"]) for t in build.transitions)
+    seen: Counter[tuple[str, str | None]] = Counter()
+    for t in build.transitions:
+        pair = (t["source"], t["target"])
+        if pairs[pair] > 1:  # distinct trace labels, so coverage counts each (issue 10)
+            seen[pair] += 1
+            t["ordinal"] = seen[pair]
     transitions = tuple(TransitionModel(index=i, **t) for i, t in enumerate(build.transitions))
     events = frozenset(t.event for t in transitions if t.event)
     model = ChartModel(

@@ -130,6 +130,9 @@ class TransitionModel:
     index: int
     #: YAML line of the first line of each code role (``guard``, ``action``) present.
     code_lines: Mapping[str, int] = field(default_factory=dict)
+    #: 1-based rank among the transitions with the same source and target when there are several
+    #: (their trace labels differ by it), else 0.
+    ordinal: int = 0
 
     @property
     def internal(self) -> bool:
@@ -137,8 +140,15 @@ class TransitionModel:
 
     @property
     def label(self) -> str:
-        """The trace label: ``source->target`` (``source->`` for an internal transition)."""
-        return f"{self.source}->{self.target or ''}"
+        """The trace label: ``source->target`` (``source->`` for an internal transition), with
+        ``#ordinal`` when several transitions share source and target (each its own coverage row)."""
+        return f"{self.source}->{self.target or ''}" + (f"#{self.ordinal}" if self.ordinal else "")
+
+    @property
+    def display(self) -> str:
+        """Name in reports: ``source->target``, ``source (internal)``, plus `` #ordinal``."""
+        what = f"{self.source} (internal)" if self.target is None else f"{self.source}->{self.target}"
+        return what + (f" #{self.ordinal}" if self.ordinal else "")
 
     def describe(self) -> str:
         """Human name for messages, e.g. ``transition Drive -> Test for Hill``."""
@@ -148,6 +158,18 @@ class TransitionModel:
             else f"internal transition of {self.source}"
         )
         return what + (f" on {self.event}" if self.event else "")
+
+
+def split_label(label: str) -> tuple[str, str, int]:
+    """``(source, target, ordinal)`` of a trace label (:attr:`TransitionModel.label`); ``target`` is
+    ``""`` for an internal transition, ``ordinal`` 0 when the label carries none (traces written before
+    transitions had ordinals, or a pair of states with one transition)."""
+    head, sep, tail = label.rpartition("#")
+    ordinal = 0
+    if sep and tail.isdigit() and "->" in head:
+        label, ordinal = head, int(tail)
+    source, _, target = label.partition("->")
+    return source, target, ordinal
 
 
 @dataclass(frozen=True)

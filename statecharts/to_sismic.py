@@ -110,3 +110,16 @@ def to_sismic(model: ChartModel) -> Statechart:
         cause = exc.__cause__
         detail = f"{exc}" + (f" ({cause})" if cause is not None and str(cause) else "")
         raise ChartError(f"sismic rejects the chart: {detail}", file=model.source) from None
+
+
+def transition_labels(model: ChartModel, statechart: Statechart) -> dict[int, str]:
+    """``id(sismic transition)`` → the model's trace label (:attr:`TransitionModel.label`).
+
+    sismic keeps each state's transitions in the order :func:`to_sismic` wrote them (the model's), so
+    the n-th transition of a state in sismic is the n-th in the model.
+    """
+    labels: dict[int, str] = {}
+    for name in model.states:
+        for ours, theirs in zip(model.transitions_from(name), statechart.transitions_from(name), strict=True):
+            labels[id(theirs)] = ours.label
+    return labels

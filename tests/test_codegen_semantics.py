@@ -33,7 +33,7 @@ from generator.generate import generate
 from sim.interface import INPUTS_DTYPE, PHASE_CLIMB, PHASE_DONE, PHASE_SEARCH, empty_inputs
 from statecharts.loader import load_chart
 from statecharts.model import ChartModel
-from statecharts.to_sismic import to_sismic
+from statecharts.to_sismic import to_sismic, transition_labels
 
 FIXTURES = Path(__file__).resolve().parent / "fixtures" / "charts" / "semantics"
 SANITIZE = os.environ.get("HC_CODEGEN_SANITIZE") == "1"
@@ -75,7 +75,9 @@ class SismicDriver:
 
     def __init__(self, model: ChartModel, variables: list[str]) -> None:
         self.model, self.variables = model, variables
-        self.interp = Interpreter(to_sismic(model), ignore_contract=True, initial_context={"math": math})
+        statechart = to_sismic(model)
+        self.labels = transition_labels(model, statechart)  # the trace labels the C reports too
+        self.interp = Interpreter(statechart, ignore_contract=True, initial_context={"math": math})
         self.ctx = self.interp._evaluator._context
         self.ctx.update(dict.fromkeys(INPUTS_DTYPE.names, 0))
         self.interp.execute_once()
@@ -111,9 +113,7 @@ class SismicDriver:
         fired = (
             ""
             if macro is None
-            else ";".join(
-                f"{s.transition.source}->{s.transition.target or ''}" for s in macro.steps if s.transition
-            )
+            else ";".join(self.labels[id(s.transition)] for s in macro.steps if s.transition)
         )
         if macro is not None:
             self._phase([n for s in macro.steps for n in s.entered_states])
@@ -303,7 +303,8 @@ def _trace(*codes: int) -> int:
 def test_priorities_high_class_first_then_document_order(compiled) -> None:
     model, library = compiled("priorities")
     steps = run_both(model, library, _seq({"bumpLeft": 1, "bumpRight": 1}, {"bumpLeft": 0}, {"bumpLeft": 1}))
-    assert [s.fired for s in steps] == ["A->C", "", ""]  # priority high beats the earlier default one
+    # the first of the three A->C transitions (priority high) beats the earlier default one
+    assert [s.fired for s in steps] == ["A->C#1", "", ""]
     assert dict(steps[0].variables)["last"] == 2 and steps[0].wheels == (-30, 30)
 
 
@@ -356,9 +357,9 @@ def test_events_are_queued_from_bool_inputs_and_eventless_goes_first(compiled) -
     assert [s.fired for s in steps] == [
         "Idle->",
         "Idle->Pinged",
-        "Pinged->Idle",
+        "Pinged->Idle#2",  # the eventless one of the two Pinged -> Idle transitions
         "Idle->Idle2",
-        "Idle2->Idle",
+        "Idle2->Idle#2",
         "Idle->Busy",
         "",
     ]

@@ -42,8 +42,38 @@ def test_parallel_labels_and_multiple_fired() -> None:
     assert cov.states["cooking"] and cov.states["open"] and cov.states["oven"]
     assert cov.state_ticks["idle"] == 1 and cov.state_ticks["microwave"] == 2
     fired = {m.transitions[i].label for i, ok in cov.transitions.items() if ok}
-    assert fired == {"closed->open", "cooking->idle"}  # both cooking->idle transitions share the label
+    # a trace written before labels had ordinals: its 'cooking->idle' covers both such transitions
+    assert fired == {"closed->open", "cooking->idle#1", "cooking->idle#2"}
     assert sum(cov.transitions.values()) == 3
+
+
+def test_transitions_with_the_same_source_and_target_are_distinct_rows() -> None:
+    m = load_chart(CHARTS / "sismic_microwave.yaml", lenient=True)
+    one, two = (t for t in m.transitions if t.source == "cooking" and t.target == "idle")
+    assert (one.label, two.label, one.display) == ("cooking->idle#1", "cooking->idle#2", "cooking->idle #1")
+    cov = coverage_from_labels(m, ["closed+idle+off"], ["cooking->idle#2"])
+    assert (cov.transitions[one.index], cov.transitions[two.index]) == (False, True)
+    rows = [line for line in cov.table().splitlines() if "cooking->idle" in line]
+    assert rows == [f"✗ {'cooking->idle #1':<36} {0:>7}", f"  {'cooking->idle #2':<36} {1:>7}"]
+
+
+def test_the_initial_configuration_and_fired_sources_count_as_visited() -> None:
+    # the thesis controller starts in Paused/Paused Ready; the first recorded tick is already after
+    # Paused Ready -> Resuming fired (the bug of issue 10): both states were active
+    m = load_chart(Path(__file__).parents[1] / "statecharts" / "charts" / "controller.yaml")
+    first = next(t for t in m.transitions if t.source == "Paused Ready")
+    cov = coverage_from_labels(m, [f"{first.target}"], [first.label])
+    assert cov.states["Paused"] and cov.states["Paused Ready"]
+    assert cov.state_ticks["Paused Ready"] == 0  # no recorded tick, still covered
+
+
+def test_internal_transitions_are_named_as_such() -> None:
+    m = load_chart(Path(__file__).parents[1] / "statecharts" / "charts" / "controller.yaml")
+    internal = [t for t in m.transitions if t.internal]
+    assert internal and all(t.display.startswith(f"{t.source} (internal)") for t in internal)
+    rows = coverage_from_labels(m, [], []).table().splitlines()
+    assert not [r for r in rows if r.rstrip(" 0").endswith("->")]
+    assert f"✗ {internal[0].source + ' (internal)':<36} {0:>7}" in rows
 
 
 def test_unknown_labels_name_the_trace() -> None:

@@ -110,7 +110,7 @@ def test_bump_turn_to_turn_on_wall_signal() -> None:
     b.tick(bumpLeft=0, netDistance=30)
     b.tick(netAngle=10)
     assert b.tick(netAngle=30, wallSignal=700) == "Turn"
-    assert b.ctl.fired() == ["Bump Turn->Turn"]
+    assert b.ctl.fired() == ["Bump Turn->Turn#1"]  # the first of the two Bump Turn -> Turn (wall signal)
     assert b.ctx["blocked"] == 0.0  # the heading that bumped, not the one facing the obstacle now
     # the obstacle is where the wall sensor sees it: heading 30 + WALL_SENSOR_ANGLE (-40) = -10 deg,
     # step 1 of that ray from the centre of the robot's cell 80: (1, tan(-10) = -0.18) -> cell (81, 80)
