@@ -165,8 +165,45 @@ def diagrams(
         typer.echo(f"wrote {path}")
 
 
+def flatten(
+    chart: Annotated[Path, typer.Argument(help="Statechart YAML (sismic format, may use include:).")],
+    output: Annotated[
+        Path, typer.Option("--output", "-o", help="Where to write the plain sismic YAML ('-': stdout).")
+    ],
+    param: Annotated[
+        list[str] | None, typer.Option("--param", "-p", metavar="NAME=VALUE", help="Override a parameter.")
+    ] = None,
+) -> None:
+    """Write the composed chart (includes resolved, --param values applied) as plain sismic YAML that
+    sismic.io.import_from_yaml loads, for sismic's own tools (plantuml, bdd, contracts)."""
+    from statecharts.loader import load_chart
+    from statecharts.to_sismic import to_sismic, to_sismic_yaml
+
+    params = _params(param or [])
+    model = load_chart(chart, params=params)  # strict: the output must mean what the chart means
+    to_sismic(model)  # sismic's own validation, as a ChartError naming the chart
+    shown = " ".join(f"{k}={v}" for k, v in params.items())
+    header = f"# composed by `hillclimb flatten` from {chart}" + (f" with {shown}" if shown else "") + "\n"
+    if model.navigation_used:
+        header += (
+            "# the navigation functions ("
+            + ", ".join(sorted(model.navigation_used))
+            + ") are not part of the chart: give them in the interpreter's initial context\n"
+        )
+    text = header + to_sismic_yaml(model)
+    if str(output) == "-":
+        typer.echo(text, nl=False)
+        return
+    try:
+        output.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ChartError(f"cannot write the flattened chart: {exc.strerror or exc}", file=output) from None
+    typer.echo(f"wrote {output}", err=True)
+
+
 def register(app: typer.Typer) -> None:
-    """Add ``render``, ``check``, ``coverage`` and ``diagrams`` to the ``hillclimb`` command."""
+    """Add ``render``, ``check``, ``coverage``, ``diagrams`` and ``flatten`` to the ``hillclimb`` command."""
+    app.command("flatten")(flatten)
     app.command("render")(render)
     app.command("diagrams")(diagrams)
     app.command("check")(check)
