@@ -23,6 +23,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Literal, cast
 
+import statecharts.code as nodes
+from statecharts.code import ValueType
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, Declaration, Finding
 
@@ -127,10 +129,12 @@ class CodeUse:
     called: set[str] = field(default_factory=set)
     sent: set[str] = field(default_factory=set)
     uses_math: bool = False
+    #: the typed tree of the code (:mod:`statecharts.code`); ``None`` when it is outside the subset.
+    tree: nodes.Code | None = None
+    #: trees of a whole chart by owner and role (:attr:`statecharts.model.ChartModel.code`).
+    trees: dict[tuple[str, object, str], nodes.Code] = field(default_factory=dict)
 
 
-#: a value's chart type as the C translator infers it (``None``: no value, e.g. ``send()``).
-ValueType = Literal["bool", "int", "float"] | None
 _RANK = {"bool": 0, "int": 1, "float": 2}
 #: C's int64_t, the widest integer the generated code has (every chart int is 64-bit there).
 INT64_RANGE = (-(2**63), 2**63 - 1)
@@ -145,9 +149,36 @@ class Typed:
 
     type: ValueType
     pure: bool = True
+    #: the typed tree of the expression; ``None`` where it is outside the subset (nothing to build).
+    node: nodes.Expr | None = None
 
 
 _UNKNOWN = Typed("int")
+
+
+def _built(*parts: Typed) -> bool:
+    return all(p.node is not None for p in parts)
+
+
+_OPS: Mapping[type, str] = {
+    ast.Add: "+",
+    ast.Sub: "-",
+    ast.Mult: "*",
+    ast.Div: "/",
+    ast.FloorDiv: "//",
+    ast.Mod: "%",
+    ast.USub: "-",
+    ast.UAdd: "+",
+    ast.Not: "not",
+    ast.And: "and",
+    ast.Or: "or",
+    ast.Eq: "==",
+    ast.NotEq: "!=",
+    ast.Lt: "<",
+    ast.LtE: "<=",
+    ast.Gt: ">",
+    ast.GtE: ">=",
+}
 
 
 def _join(*types: ValueType) -> ValueType:
@@ -188,7 +219,9 @@ class _Checker:
         self.report(node, "subset", f"{_construct(node)} is outside the C-translatable subset")
 
     # -- statements ----------------------------------------------------------------------------
-    def statement(self, node: ast.stmt) -> None:
+    def statement(self, node: ast.stmt) -> nodes.Stmt | None:  # noqa: C901 - one case per construct
+        """Check one statement; returns its tree (``None`` when it is outside the subset)."""
+        line = node.lineno
         if isinstance(node, ast.Assign):
             if len(node.targets) != 1 or not isinstance(node.targets[0], ast.Name):
                 target = node.targets[0] if len(node.targets) == 1 else node
@@ -200,10 +233,14 @@ class _Checker:
                     else f"assignment to {_construct(target)} is outside the C-translatable subset",
                 )
                 self.expr(node.value)
-            else:
-                declared = self.target(node.targets[0])
-                self.narrowing(node, node.targets[0].id, self.expr(node.value).type, declared)
-        elif isinstance(node, ast.AugAssign):
+                return None
+            declared = self.target(node.targets[0])
+            value = self.expr(node.value)
+            self.narrowing(node, node.targets[0].id, value.type, declared)
+            if declared is None or value.node is None:
+                return None
+            return nodes.Assign(node.targets[0].id, value.node, line=line)
+        if isinstance(node, ast.AugAssign):
             if not isinstance(node.op, _BIN_OPS):
                 self.forbid(node.op)
             if isinstance(node.target, ast.Name):
@@ -213,20 +250,30 @@ class _Checker:
                 self.division(node.op, node.value, node)
                 result = "float" if isinstance(node.op, ast.Div) else _arith(current.type, value.type)
                 self.narrowing(node, node.target.id, result, declared)
-            else:
-                self.forbid(node.target)
-                self.expr(node.value)
-        elif isinstance(node, ast.If):
-            self.truth(node.test)
-            for stmt in (*node.body, *node.orelse):
-                self.statement(stmt)
-        elif isinstance(node, ast.Expr):
+                op = _OPS.get(type(node.op))
+                if declared is None or value.node is None or op is None:
+                    return None
+                return nodes.Assign(node.target.id, value.node, op=op, line=line)
+            self.forbid(node.target)
+            self.expr(node.value)
+            return None
+        if isinstance(node, ast.If):
+            test = self.truth(node.test)
+            body = [self.statement(stmt) for stmt in node.body]
+            orelse = [self.statement(stmt) for stmt in node.orelse]
+            if test.node is None or None in body or None in orelse:
+                return None
+            return nodes.If(test.node, tuple(body), tuple(orelse), line=line)  # type: ignore[arg-type]
+        if isinstance(node, ast.Expr):
             if isinstance(node.value, ast.Call):
-                self.call(node.value, statement=True)
-            else:
-                self.report(node, "subset", "an expression statement other than a call has no effect")
-        elif not isinstance(node, ast.Pass):
-            self.forbid(node)
+                call = self.call(node.value, statement=True)
+                return nodes.Do(call.node, line=line) if isinstance(call.node, nodes.Call) else None
+            self.report(node, "subset", "an expression statement other than a call has no effect")
+            return None
+        if isinstance(node, ast.Pass):
+            return nodes.Pass(line=line)
+        self.forbid(node)
+        return None
 
     def narrowing(self, node: ast.AST, name: str, value: ValueType, declared: ValueType) -> None:
         """C variables keep their type; in Python an assignment can change it (generator rule)."""
@@ -281,8 +328,12 @@ class _Checker:
         if decl is not None or name in INPUTS or name in OUTPUTS:
             self.use.read.add(name)
             if decl is not None:
-                return Typed(decl.type)
-            return Typed((INPUTS.get(name) or OUTPUTS[name]).type)
+                origin: nodes.Origin = "declaration"
+                ctype: ValueType = decl.type
+            else:
+                origin = "input" if name in INPUTS else "output"
+                ctype = (INPUTS.get(name) or OUTPUTS[name]).type
+            return Typed(ctype, node=nodes.Name(name, ctype, origin, line=getattr(node, "lineno", 1)))
         if name in self.scope.navigation or name in (
             "abs",
             "min",
@@ -311,10 +362,16 @@ class _Checker:
         """``node`` where only its truth value matters (``and``/``or`` become C's ``&&``/``||``)."""
         if isinstance(node, ast.BoolOp):
             parts = [self.truth(v) for v in node.values]
-            return Typed("bool", all(p.pure for p in parts))
+            tree = (
+                nodes.BoolOp(_OPS[type(node.op)], tuple(p.node for p in parts), "bool", line=node.lineno)  # type: ignore[arg-type, misc]
+                if _built(*parts)
+                else None
+            )
+            return Typed("bool", all(p.pure for p in parts), tree)
         return self.expr(node)
 
     def expr(self, node: ast.expr) -> Typed:  # noqa: C901 - one case per construct
+        tree: nodes.Expr | None
         if isinstance(node, ast.Constant):
             return self.constant(node)
         if isinstance(node, ast.Name):
@@ -325,18 +382,35 @@ class _Checker:
             left, right = self.expr(node.left), self.expr(node.right)
             self.division(node.op, node.right, node)
             rtype = "float" if isinstance(node.op, ast.Div) else _arith(left.type, right.type)
-            return Typed(rtype, left.pure and right.pure)
+            op = _OPS.get(type(node.op))
+            tree = (
+                nodes.Binary(op, left.node, right.node, rtype, line=node.lineno)  # type: ignore[arg-type]
+                if op is not None and _built(left, right)
+                else None
+            )
+            return Typed(rtype, left.pure and right.pure, tree)
         if isinstance(node, ast.UnaryOp):
             if isinstance(node.op, ast.Invert):
                 self.report(node, "subset", "the ~ operator is outside the C-translatable subset")
             if isinstance(node.op, ast.Not):
-                return Typed("bool", self.truth(node.operand).pure)
+                inner = self.truth(node.operand)
+                tree = nodes.Unary("not", inner.node, "bool", line=node.lineno) if _built(inner) else None  # type: ignore[arg-type]
+                return Typed("bool", inner.pure, tree)
             inner = self.expr(node.operand)
-            return Typed("float" if inner.type == "float" else "int", inner.pure)
+            rtype = "float" if inner.type == "float" else "int"
+            op = _OPS.get(type(node.op))
+            tree = nodes.Unary(op, inner.node, rtype, line=node.lineno) if op and _built(inner) else None  # type: ignore[arg-type]
+            return Typed(rtype, inner.pure, tree)
         if isinstance(node, ast.BoolOp):
             parts = [self.expr(v) for v in node.values]
-            if all(p.type == "bool" for p in parts):
-                return Typed("bool", all(p.pure for p in parts))
+            rtype = "bool" if all(p.type == "bool" for p in parts) else _join(*(p.type for p in parts))
+            tree = (
+                nodes.BoolOp(_OPS[type(node.op)], tuple(p.node for p in parts), rtype, line=node.lineno)  # type: ignore[arg-type, misc]
+                if _built(*parts)
+                else None
+            )
+            if rtype == "bool":
+                return Typed("bool", all(p.pure for p in parts), tree)
             if not all(p.pure for p in parts[:-1]):
                 self.report(
                     node,
@@ -344,16 +418,17 @@ class _Checker:
                     "and/or used as a value evaluates its operands twice in C; "
                     "operands with navigation side effects are not allowed there",
                 )
-            return Typed(_join(*(p.type for p in parts)), all(p.pure for p in parts))
+            return Typed(rtype, all(p.pure for p in parts), tree)
         if isinstance(node, ast.Compare):
-            for op in node.ops:
-                if not isinstance(op, _CMP_OPS):
+            for cmp in node.ops:
+                if not isinstance(cmp, _CMP_OPS):
                     self.report(
                         node,
                         "subset",
-                        f"comparison with {_construct(op)} is outside the C-translatable subset",
+                        f"comparison with {_construct(cmp)} is outside the C-translatable subset",
                     )
             operands = [self.expr(node.left), *(self.expr(c) for c in node.comparators)]
+            ops = [_OPS.get(type(cmp)) for cmp in node.ops]
             if len(operands) > 2 and not all(o.pure for o in operands[1:-1]):
                 self.report(
                     node,
@@ -361,10 +436,21 @@ class _Checker:
                     "a chained comparison evaluates its middle operands twice in C; "
                     "they must not call navigation functions with side effects",
                 )
-            return Typed("bool", all(o.pure for o in operands))
+            tree = (
+                nodes.Compare(tuple(ops), tuple(o.node for o in operands), line=node.lineno)  # type: ignore[arg-type, misc]
+                if None not in ops and _built(*operands)
+                else None
+            )
+            return Typed("bool", all(o.pure for o in operands), tree)
         if isinstance(node, ast.IfExp):
             test, body, orelse = self.truth(node.test), self.expr(node.body), self.expr(node.orelse)
-            return Typed(_join(body.type, orelse.type), test.pure and body.pure and orelse.pure)
+            rtype = _join(body.type, orelse.type)
+            tree = (
+                nodes.IfExp(test.node, body.node, orelse.node, rtype, line=node.lineno)  # type: ignore[arg-type]
+                if _built(test, body, orelse)
+                else None
+            )
+            return Typed(rtype, test.pure and body.pure and orelse.pure, tree)
         if isinstance(node, ast.Call):
             return self.call(node)
         if isinstance(node, ast.Attribute) and self.contract:
@@ -375,7 +461,7 @@ class _Checker:
     def constant(self, node: ast.Constant) -> Typed:
         value = node.value
         if isinstance(value, bool):
-            return Typed("bool")
+            return Typed("bool", node=nodes.Const(value, "bool", line=node.lineno))
         if isinstance(value, int):
             if not INT64_RANGE[0] <= value <= INT64_RANGE[1]:
                 self.report(
@@ -384,9 +470,9 @@ class _Checker:
                     f"integer literal {value} does not fit in 64 bits (C int64_t: "
                     f"{INT64_RANGE[0]}..{INT64_RANGE[1]})",
                 )
-            return Typed("int")
+            return Typed("int", node=nodes.Const(value, "int", line=node.lineno))
         if isinstance(value, float):
-            return Typed("float")
+            return Typed("float", node=nodes.Const(value, "float", line=node.lineno))
         if isinstance(value, str):
             self.report(
                 node,
@@ -411,12 +497,27 @@ class _Checker:
         if self.role == "before":
             self.report(node, "subset", "__old__ exists only in 'after' and 'always' contracts")
             return _UNKNOWN
-        return self.name(ast.Name(id=node.attr, ctx=ast.Load(), lineno=node.lineno))
+        inner = self.name(ast.Name(id=node.attr, ctx=ast.Load(), lineno=node.lineno))
+        tree = nodes.Old(node.attr, inner.type, line=node.lineno) if _built(inner) else None
+        return Typed(inner.type, node=tree)
 
     def call(self, node: ast.Call, *, statement: bool = False) -> Typed:  # noqa: C901
         func = node.func
-        if node.keywords or any(isinstance(a, ast.Starred) for a in node.args):
+        plain = not (node.keywords or any(isinstance(a, ast.Starred) for a in node.args))
+        if not plain:
             self.report(node, "subset", "calls take positional arguments only")
+
+        def made(
+            name: str, args: list[Typed], rtype: ValueType, pure: bool, text: str | None = None
+        ) -> Typed:
+            ok = plain and _built(*args)
+            tree = (
+                nodes.Call(name, tuple(a.node for a in args), rtype, text, pure, line=node.lineno)  # type: ignore[misc]
+                if ok
+                else None
+            )
+            return Typed(rtype, pure, tree)
+
         if isinstance(func, ast.Attribute):
             if isinstance(func.value, ast.Name) and func.value.id == "math" and func.attr in MATH_FUNCTIONS:
                 self.use.uses_math = True
@@ -430,7 +531,7 @@ class _Checker:
                     )
                 args = self.args(node)
                 rtype: ValueType = "int" if func.attr in ("floor", "ceil") else "float"
-                return Typed(rtype, all(a.pure for a in args))
+                return made(f"math.{func.attr}", args, rtype, all(a.pure for a in args))
             self.report(
                 node,
                 "subset",
@@ -445,28 +546,30 @@ class _Checker:
             return _UNKNOWN
         name = func.id
         if name in ("sent", "received") and self.contract:
-            self.event_name(node, name)
-            return Typed("bool")
+            text = self.event_name(node, name)
+            return made(name, [], "bool", True, text) if text is not None else Typed("bool")
         if name in ("active", "send"):
-            self.sismic_call(node, name)
+            text = self.sismic_call(node, name)
             if name == "send" and not statement:
                 self.report(node, "subset", "send() is a statement, its value (None) cannot be used")
                 return Typed(None)
-            return Typed("bool")
+            rtype = None if name == "send" else "bool"
+            return made(name, [], rtype, name == "active", text) if text is not None else Typed(rtype)
         if name in ("after", "idle"):
             if self.role not in ("guard", *CONTRACT_ROLES):
                 self.report(node, "subset", f"{name}() is only available in guards")
             self.arity(node, name, 1)
-            return Typed("bool", all(a.pure for a in self.args(node)))
+            args = self.args(node)
+            return made(name, args, "bool", all(a.pure for a in args))
         args = self.args(node)
         pure = all(a.pure for a in args)
         if name == "abs":
             self.arity(node, name, 1)
-            return Typed("float" if args and args[0].type == "float" else "int", pure)
+            return made(name, args, "float" if args and args[0].type == "float" else "int", pure)
         if name in ("min", "max"):
             if len(node.args) < 2:
                 self.report(node, "subset", f"{name}() needs at least 2 arguments")
-            return Typed(_arith(*(a.type for a in args)), pure)
+            return made(name, args, _arith(*(a.type for a in args)), pure)
         if name in self.scope.navigation:
             self.use.called.add(name)
             signature = self.scope.navigation[name]
@@ -475,7 +578,7 @@ class _Checker:
                 self.arity(node, name, arity)
             returns = str(getattr(signature, "returns", "float"))
             rtype = returns if returns in _RANK else "float"  # type: ignore[assignment]
-            return Typed(rtype, pure and bool(getattr(signature, "pure", True)))
+            return made(name, args, rtype, pure and bool(getattr(signature, "pure", True)))
         known = ", ".join(sorted(self.scope.navigation)) or "(none registered)"
         self.report(
             node,
@@ -485,18 +588,21 @@ class _Checker:
         )
         return _UNKNOWN
 
-    def event_name(self, node: ast.Call, name: str) -> None:
+    def event_name(self, node: ast.Call, name: str) -> str | None:
         arg = node.args[0] if len(node.args) == 1 else None
         if not (isinstance(arg, ast.Constant) and isinstance(arg.value, str)) or node.keywords:
             self.report(node, "subset", f"{name}() takes exactly one string literal")
+            return None
+        return arg.value
 
-    def sismic_call(self, node: ast.Call, name: str) -> None:
+    def sismic_call(self, node: ast.Call, name: str) -> str | None:
+        """Check ``active('S')``/``send('e')``; returns the string argument (``None`` if malformed)."""
         if name == "send" and self.role not in ("action", "entry", "exit"):
             self.report(node, "subset", "send() is only available in actions")
         arg = node.args[0] if len(node.args) == 1 else None
         if not (isinstance(arg, ast.Constant) and isinstance(arg.value, str)):
             self.report(node, "subset", f"{name}() takes exactly one string literal")
-            return
+            return None
         if name == "active":
             if self.scope.states and arg.value not in self.scope.states:
                 self.report(node, "state", f"active({arg.value!r}) names no state of the chart")
@@ -508,6 +614,7 @@ class _Checker:
                     "event",
                     f"send({arg.value!r}): no transition of the chart handles event {arg.value!r}",
                 )
+        return arg.value
 
     def arity(self, node: ast.Call, name: str, n: int) -> None:
         if len(node.args) != n:
@@ -548,10 +655,12 @@ def check_code(
         )
         return checker.use
     if isinstance(tree, ast.Expression):
-        checker.truth(tree.body)
+        body = checker.truth(tree.body).node
+        checker.use.tree = None if body is None else nodes.Code(role, expression=body)
     else:
-        for stmt in cast(ast.Module, tree).body:  # mode="exec" parses to a Module
-            checker.statement(stmt)
+        statements = [checker.statement(stmt) for stmt in cast(ast.Module, tree).body]
+        if None not in statements:
+            checker.use.tree = nodes.Code(role, statements=tuple(statements))  # type: ignore[arg-type]
     return checker.use
 
 
@@ -565,16 +674,22 @@ def check_chart_code(model: ChartModel, *, navigation: Mapping[str, object]) -> 
         events=model.events,
     )
     total = CodeUse()
-    for element, role, code, line, file in model.iter_code():
+    for key, (element, role, code, line, file) in zip(model.code_keys(), model.iter_code(), strict=True):
         use = check_code(code, role=role, element=element, file=file, line=line, scope=scope)  # type: ignore[arg-type]
+        if use.tree is not None:
+            total.trees[key] = use.tree
         total.findings += use.findings
         total.read |= use.read
         total.assigned |= use.assigned
         total.called |= use.called
         total.sent |= use.sent
         total.uses_math |= use.uses_math
-    for element, role, code, line, file in model.iter_contracts():
+    for key, (element, role, code, line, file) in zip(
+        model.contract_keys(), model.iter_contracts(), strict=True
+    ):
         use = check_code(code, role=role, element=element, file=file, line=line, scope=scope)  # type: ignore[arg-type]
+        if use.tree is not None:
+            total.trees[key] = use.tree
         # a contract is never translated to C: only the subset and names matter (issue 12 item 1)
         total.findings += [f for f in use.findings if f.kind != "c"]
         total.uses_math |= use.uses_math

@@ -410,4 +410,5 @@ def load_chart(
         navigation_used=frozenset(use.called),
         uses_math=use.uses_math,
         load_findings=tuple(build.findings),
+        code=use.trees,
     )

@@ -31,6 +31,7 @@ from types import MappingProxyType
 from typing import Literal
 
 from hillclimb.errors import ChartError
+from statecharts.code import Code
 
 StateKind = Literal["basic", "compound", "orthogonal", "final", "shallow_history", "deep_history"]
 #: every value of :attr:`StateModel.kind`.
@@ -261,6 +262,9 @@ class ChartModel:
     #: outside the declarations, code outside the subset; :func:`statecharts.analysis.check_model`
     #: reports them.
     load_findings: tuple[Finding, ...] = ()
+    #: the typed tree of every piece of code the checks accepted (:mod:`statecharts.code`), by
+    #: :meth:`code_keys` / :meth:`contract_keys`; built once by the loader.
+    code: Mapping[tuple[str, object, str], Code] = field(default_factory=dict)
     _by_source: Mapping[str, tuple[TransitionModel, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -323,6 +327,39 @@ class ChartModel:
             if t.action:
                 yield t.describe(), "action", t.action, t.code_lines.get("action", t.line), t.file
 
+    def code_keys(self) -> Iterator[tuple[str, object, str]]:
+        """The key in :attr:`code` of each piece :meth:`iter_code` yields, in the same order:
+        ``("state", name, role)`` or ``("transition", index, role)``."""
+        for s in self.states.values():
+            for role, text in (("entry", s.on_entry), ("exit", s.on_exit)):
+                if text:
+                    yield "state", s.name, role
+        for t in self.transitions:
+            for role, text in (("guard", t.guard), ("action", t.action)):
+                if text:
+                    yield "transition", t.index, role
+
+    def contract_keys(self) -> Iterator[tuple[str, object, str]]:
+        """The key in :attr:`code` of each condition :meth:`iter_contracts` yields, in the same
+        order: ``(owner kind, name or index, "before:0")`` …"""
+        owners: list[tuple[str, object, Contracts]] = [
+            ("state", s.name, s.contracts) for s in self.states.values()
+        ]
+        owners += [("transition", t.index, t.contracts) for t in self.transitions]
+        for kind, owner, contracts in owners:
+            for role, conditions in (
+                ("before", contracts.preconditions),
+                ("after", contracts.postconditions),
+                ("always", contracts.invariants),
+            ):
+                for i in range(len(conditions)):
+                    yield kind, owner, f"{role}:{i}"
+
+    def tree(self, kind: str, owner: object, role: str) -> Code | None:
+        """The checked typed tree of one piece of code (see :meth:`code_keys`), ``None`` when the
+        chart has no such code or it is outside the subset (a leniently loaded chart)."""
+        return self.code.get((kind, owner, role))
+
     def iter_contracts(self) -> Iterator[tuple[str, str, str, int, str]]:
         """Every contract condition as ``(element, role, code, line, file)``; ``role`` is ``before``,
         ``after`` or ``always`` (sismic's precondition, postcondition, invariant)."""
@@ -358,7 +395,13 @@ class ChartModel:
         kept = [
             t for t in self.transitions if t.source in inside and (t.target is None or t.target in inside)
         ]
+        renumber = {t.index: i for i, t in enumerate(kept)}
         kept = [replace(t, index=i) for i, t in enumerate(kept)]
+        code = {
+            (kind, renumber[owner] if kind == "transition" else owner, role): tree  # type: ignore[index]
+            for (kind, owner, role), tree in self.code.items()
+            if (owner in renumber if kind == "transition" else owner in inside)
+        }
         return ChartModel(
             name=name,
             description=state.name,
@@ -372,4 +415,5 @@ class ChartModel:
             outputs_used=self.outputs_used,
             navigation_used=self.navigation_used,
             uses_math=self.uses_math,
+            code=code,
         )

@@ -1,5 +1,8 @@
 """Guard analysis with z3: overlapping guards (sismic's NonDeterminismError) and never-true guards.
 
+The encoder reads each guard's typed tree (:mod:`statecharts.code`, built once by the loader's
+checks), so it reasons about exactly the code that was checked and that sismic and the C run.
+
 Names get z3 constants of their declared sort: declarations (parameters fixed at their value unless
 they declare a range, variables within their range if any), interface inputs per convention 3
 (``u1`` flags ``Bool``, integers ``Int`` within their C type's bounds, accelerometer ``Real``),
@@ -11,13 +14,12 @@ divisors). Floats are reals (no rounding), so a witness is exact, not IEEE.
 
 from __future__ import annotations
 
-import ast
 from collections.abc import Mapping
 from itertools import combinations
 
 import z3
 
-from statecharts.expressions import MATH_FUNCTIONS
+import statecharts.code as nodes
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, Finding, TransitionModel, Value
 
@@ -80,71 +82,65 @@ class GuardEncoder:
         return self.functions[key](*args)
 
     # -- expressions ---------------------------------------------------------------------------------
-    def guard(self, code: str) -> z3.BoolRef:
-        try:
-            tree = ast.parse(code.strip(), mode="eval")
-        except SyntaxError as exc:
-            raise Untranslatable(code) from exc
-        return _truth(self.expr(tree.body))
+    def guard(self, tree: nodes.Code | None) -> z3.BoolRef:
+        """The z3 formula of a checked guard (its typed tree, :mod:`statecharts.code`)."""
+        if tree is None or tree.expression is None:
+            raise Untranslatable("guard outside the subset")
+        return _truth(self.expr(tree.expression))
 
-    def expr(self, node: ast.expr) -> z3.ExprRef:  # noqa: C901 - one case per construct
-        if isinstance(node, ast.Constant) and isinstance(node.value, (bool, int, float)):
+    def expr(self, node: nodes.Expr) -> z3.ExprRef:  # noqa: C901 - one case per construct
+        if isinstance(node, nodes.Const):
             if isinstance(node.value, bool):
                 return z3.BoolVal(node.value)
             return z3.IntVal(node.value) if isinstance(node.value, int) else z3.RealVal(node.value)
-        if isinstance(node, ast.Name):
+        if isinstance(node, nodes.Name):
             return self.name(node.id)
-        if isinstance(node, ast.BoolOp):
+        if isinstance(node, nodes.BoolOp):
             parts = [_truth(self.expr(v)) for v in node.values]
-            return z3.And(*parts) if isinstance(node.op, ast.And) else z3.Or(*parts)
-        if isinstance(node, ast.UnaryOp):
+            return z3.And(*parts) if node.op == "and" else z3.Or(*parts)
+        if isinstance(node, nodes.Unary):
             operand = self.expr(node.operand)
-            if isinstance(node.op, ast.Not):
+            if node.op == "not":
                 return z3.Not(_truth(operand))
             operand = _number(operand)
-            return -operand if isinstance(node.op, ast.USub) else operand
-        if isinstance(node, ast.BinOp):
+            return -operand if node.op == "-" else operand
+        if isinstance(node, nodes.Binary):
             return _arith(node.op, _number(self.expr(node.left)), _number(self.expr(node.right)))
-        if isinstance(node, ast.Compare):
-            parts, left = [], _number(self.expr(node.left))
-            for op, comparator in zip(node.ops, node.comparators, strict=True):
-                right = _number(self.expr(comparator))
+        if isinstance(node, nodes.Compare):
+            parts, left = [], _number(self.expr(node.operands[0]))
+            for op, operand in zip(node.ops, node.operands[1:], strict=True):
+                right = _number(self.expr(operand))
                 parts.append(_compare(op, left, right))
                 left = right
             return z3.And(*parts) if len(parts) > 1 else parts[0]
-        if isinstance(node, ast.IfExp):
+        if isinstance(node, nodes.IfExp):
             body, orelse = self.expr(node.body), self.expr(node.orelse)
             if body.sort() != orelse.sort():
                 body, orelse = _number(body), _number(orelse)
                 body, orelse = _unify(body, orelse)
             return z3.If(_truth(self.expr(node.test)), body, orelse)
-        if isinstance(node, ast.Call):
+        if isinstance(node, nodes.Call):
             return self.call(node)
-        raise Untranslatable(ast.unparse(node))
+        raise Untranslatable(type(node).__name__)  # __old__ exists in contracts only
 
-    def call(self, node: ast.Call) -> z3.ExprRef:
-        func = node.func
-        if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name) and func.value.id == "math":
-            if func.attr not in MATH_FUNCTIONS:
-                raise Untranslatable(ast.unparse(func))
-            return self.function(f"math.{func.attr}", [_number(self.expr(a)) for a in node.args])
-        if not isinstance(func, ast.Name):
-            raise Untranslatable(ast.unparse(func))
-        if func.id in ("after", "idle", "active"):
+    def call(self, node: nodes.Call) -> z3.ExprRef:
+        if node.func.startswith("math."):
+            return self.function(node.func, [_number(self.expr(a)) for a in node.args])
+        if node.func in ("after", "idle", "active"):
             self.free += 1
-            return z3.Bool(f"{func.id}_{self.free}")  # time and configuration are not modelled
+            return z3.Bool(f"{node.func}_{self.free}")  # time and configuration are not modelled
         args = [_number(self.expr(a)) for a in node.args]
-        if func.id == "abs" and len(args) == 1:
+        if node.func == "abs" and len(args) == 1:
             return z3.If(args[0] < 0, -args[0], args[0])
-        if func.id in ("min", "max") and len(args) >= 2:
+        if node.func in ("min", "max") and len(args) >= 2:
             best = args[0]
             for arg in args[1:]:
                 best, arg = _unify(best, arg)
-                best = z3.If(arg < best if func.id == "min" else arg > best, arg, best)
+                best = z3.If(arg < best if node.func == "min" else arg > best, arg, best)
             return best
-        if func.id in self.navigation:
-            return self.function(func.id, args)
-        raise Untranslatable(func.id)
+        if node.func in self.navigation:
+            return self.function(node.func, args)
+        raise Untranslatable(node.func)
 
 
 def _arg_type(declared: object) -> str:
@@ -183,38 +179,37 @@ def _unify(a: z3.ArithRef, b: z3.ArithRef) -> tuple[z3.ArithRef, z3.ArithRef]:
     return (_real(a), _real(b)) if a.is_real() or b.is_real() else (a, b)
 
 
-def _arith(op: ast.operator, a: z3.ArithRef, b: z3.ArithRef) -> z3.ArithRef:
-    if isinstance(op, ast.Div):
+def _arith(op: str, a: z3.ArithRef, b: z3.ArithRef) -> z3.ArithRef:
+    if op == "/":
         return _real(a) / _real(b)
-    if isinstance(op, (ast.FloorDiv, ast.Mod)):
+    if op in ("//", "%"):
         if a.is_real() or b.is_real():
             quotient = z3.ToInt(_real(a) / _real(b))
-            return quotient if isinstance(op, ast.FloorDiv) else _real(a) - _real(b) * quotient
-        return a / b if isinstance(op, ast.FloorDiv) else a % b
+            return quotient if op == "//" else _real(a) - _real(b) * quotient
+        return a / b if op == "//" else a % b
     a, b = _unify(a, b)
-    if isinstance(op, ast.Add):
+    if op == "+":
         return a + b
-    if isinstance(op, ast.Sub):
+    if op == "-":
         return a - b
-    if isinstance(op, ast.Mult):
+    if op == "*":
         return a * b
-    raise Untranslatable(type(op).__name__)
+    raise Untranslatable(op)
 
 
-def _compare(op: ast.cmpop, a: z3.ArithRef, b: z3.ArithRef) -> z3.BoolRef:
+def _compare(op: str, a: z3.ArithRef, b: z3.ArithRef) -> z3.BoolRef:
     a, b = _unify(a, b)
     table = {
-        ast.Eq: a == b,
-        ast.NotEq: a != b,
-        ast.Lt: a < b,
-        ast.LtE: a <= b,
-        ast.Gt: a > b,
-        ast.GtE: a >= b,
+        "==": lambda: a == b,
+        "!=": lambda: a != b,
+        "<": lambda: a < b,
+        "<=": lambda: a <= b,
+        ">": lambda: a > b,
+        ">=": lambda: a >= b,
     }
-    for kind, result in table.items():
-        if isinstance(op, kind):
-            return result
-    raise Untranslatable(type(op).__name__)
+    if op not in table:
+        raise Untranslatable(op)
+    return table[op]()
 
 
 def _witness(model: z3.ModelRef, encoder: GuardEncoder) -> dict[str, object]:
@@ -232,10 +227,8 @@ def _witness(model: z3.ModelRef, encoder: GuardEncoder) -> dict[str, object]:
     return out
 
 
-def _names(code: str | None) -> set[str]:
-    if not code:
-        return set()
-    return {n.id for n in ast.walk(ast.parse(code.strip(), mode="eval")) if isinstance(n, ast.Name)}
+def _names(tree: nodes.Code | None) -> set[str]:
+    return set() if tree is None else {n.id for n in nodes.walk(tree) if isinstance(n, nodes.Name)}
 
 
 def _solve(encoder: GuardEncoder, *claims: z3.BoolRef) -> z3.ModelRef | None | bool:
@@ -257,7 +250,8 @@ def guard_findings(model: ChartModel, *, navigation: Mapping[str, object]) -> li
     findings: list[Finding] = []
     for t in model.transitions:
         try:
-            guards[t.index] = encoder.guard(t.guard) if t.guard else z3.BoolVal(True)
+            tree = model.tree("transition", t.index, "guard")
+            guards[t.index] = encoder.guard(tree) if t.guard else z3.BoolVal(True)
         except (Untranslatable, z3.Z3Exception):
             guards[t.index] = None
             continue
@@ -291,7 +285,8 @@ def guard_findings(model: ChartModel, *, navigation: Mapping[str, object]) -> li
             blocked = [z3.Not(g) for g in preempting if g is not None]
             result = _solve(encoder, ga, gb, *blocked)
             if isinstance(result, z3.ModelRef):
-                names = _names(a.guard) | _names(b.guard)
+                names = _names(model.tree("transition", a.index, "guard"))
+                names |= _names(model.tree("transition", b.index, "guard"))
                 witness = {k: v for k, v in _witness(result, encoder).items() if k in names}
                 findings.append(_overlap(a, b, witness))
     return findings

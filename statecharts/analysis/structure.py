@@ -15,6 +15,7 @@ from collections.abc import Iterable
 
 import networkx as nx
 
+import statecharts.code as nodes
 from statecharts.model import ChartModel, Finding
 
 
@@ -144,29 +145,38 @@ def structure_findings(model: ChartModel) -> list[Finding]:
     return findings
 
 
-def _names(code: str) -> set[str]:
-    return {n.id for n in ast.walk(_tree(code, "guard")) if isinstance(n, ast.Name)}
+def _rejected_names(code: str, role: str) -> set[str]:
+    """Names in code the checker rejected (no tree): an error is reported for it already; its names
+    still count as used, so no misleading 'unused' warning follows."""
+    try:
+        parsed = ast.parse(code.strip(), mode="exec" if role in ("action", "entry", "exit") else "eval")
+    except SyntaxError:
+        return set()
+    return {n.id for n in ast.walk(parsed) if isinstance(n, ast.Name)}
 
 
 def usage_findings(model: ChartModel, *, bound: Iterable[str] = ()) -> list[Finding]:
     """Declared names that no code reads or assigns (warnings); assigned-but-never-read variables.
 
+    Reads the typed trees of the chart's code (:attr:`ChartModel.code`), contracts included.
+
     :param bound: parameters used implicitly (bound into the navigation functions).
     """
     read: set[str] = set()
     assigned: set[str] = set()
-    for _element, role, code, _line, _file in model.iter_code():
-        for node in ast.walk(_tree(code, role)):
-            if isinstance(node, ast.Name):
-                (assigned if isinstance(node.ctx, ast.Store) else read).add(node.id)
-            elif isinstance(node, ast.AugAssign) and isinstance(node.target, ast.Name):
-                read.add(node.target.id)
-    for s in model.states.values():
-        for condition in (*s.contracts.preconditions, *s.contracts.postconditions, *s.contracts.invariants):
-            read |= _names(condition.code)
-    for t in model.transitions:
-        for condition in (*t.contracts.preconditions, *t.contracts.postconditions, *t.contracts.invariants):
-            read |= _names(condition.code)
+    for tree in model.code.values():
+        for node in nodes.walk(tree):
+            if isinstance(node, (nodes.Name, nodes.Old)):
+                read.add(node.id)
+            elif isinstance(node, nodes.Assign):
+                assigned.add(node.target)
+                if node.op is not None:
+                    read.add(node.target)
+    pieces = zip(model.code_keys(), model.iter_code(), strict=True)
+    contracts = zip(model.contract_keys(), model.iter_contracts(), strict=True)
+    for key, (_element, role, code, _line, _file) in (*pieces, *contracts):
+        if key not in model.code:
+            read |= _rejected_names(code, role)
     bound = set(bound) if model.navigation_used else set()
     findings = []
     for d in model.declarations.values():
@@ -195,10 +205,3 @@ def usage_findings(model: ChartModel, *, bound: Iterable[str] = ()) -> list[Find
                 )
             )
     return findings
-
-
-def _tree(code: str, role: str) -> ast.AST:
-    try:
-        return ast.parse(code.strip(), mode="eval" if role == "guard" else "exec")
-    except SyntaxError:
-        return ast.Module(body=[], type_ignores=[])
