@@ -181,7 +181,7 @@ def flatten(
 
     params = _params(param or [])
     model = load_chart(chart, params=params)  # strict: the output must mean what the chart means
-    to_sismic(model)  # sismic's own validation, as a ChartError naming the chart
+    to_sismic(model)  # sismic's own validation (and every piece of code checked), naming the chart
     shown = " ".join(f"{k}={v}" for k, v in params.items())
     header = f"# composed by `hillclimb flatten` from {chart}" + (f" with {shown}" if shown else "") + "\n"
     if model.navigation_used:
@@ -190,7 +190,7 @@ def flatten(
             + ", ".join(sorted(model.navigation_used))
             + ") are not part of the chart: give them in the interpreter's initial context\n"
         )
-    text = header + to_sismic_yaml(model)
+    text = header + to_sismic_yaml(model, checked=False)  # the code as written: readable, same tree
     if str(output) == "-":
         typer.echo(text, nl=False)
         return

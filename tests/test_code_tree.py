@@ -93,3 +93,22 @@ def test_strings_and_origins(tmp_path: Path) -> None:
     assert isinstance(compare, nodes.Compare)
     assert [o.origin for o in compare.operands if isinstance(o, nodes.Name)] == ["input", "declaration"]
     assert isinstance(after, nodes.Call) and after.args == (nodes.Const(1.5, "float", 1),)
+
+
+def test_sismic_is_given_the_checked_trees_only(tmp_path: Path) -> None:
+    from hillclimb.errors import ChartError
+    from statecharts.to_sismic import to_sismic
+
+    model = load_chart(REPO / "statecharts" / "charts" / "controller.yaml")
+    chart = to_sismic(model)
+    guards = 0
+    for name in model.states:  # sismic keeps each state's transitions in the model's order
+        for ours, theirs in zip(model.transitions_from(name), chart.transitions_from(name), strict=True):
+            if ours.guard:
+                assert theirs.guard == nodes.unparse(model.code[("transition", ours.index, "guard")])
+                guards += 1
+    assert guards > 20
+    rejected = load_chart(FIXTURES / "charts" / "subset_comprehension.yaml", lenient=True)
+    with pytest.raises(ChartError, match="outside the checked subset cannot be given to sismic"):
+        to_sismic(rejected)
+    assert to_sismic(rejected, checked=False)  # a diagram may still show it

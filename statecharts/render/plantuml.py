@@ -10,4 +10,4 @@ from statecharts.to_sismic import to_sismic
 
 def to_plantuml(model: ChartModel) -> str:
     """PlantUML source of ``model`` (composed, parameter values applied), as sismic writes it."""
-    return export_to_plantuml(to_sismic(model))
+    return export_to_plantuml(to_sismic(model, checked=False))  # drawn, never run
