@@ -1,8 +1,9 @@
 """Chart model → the context of the C core templates (``generator/templates/*.j2``).
 
-Every ordering the C engine relies on is taken from sismic 1.6.14 itself (the statechart sismic builds
-from the same model, :func:`statecharts.to_sismic.to_sismic`), so the generated code evaluates, exits
-and enters in exactly sismic's order (``sismic/interpreter/default.py``):
+Every ordering the C engine relies on is sismic 1.6.14's, computed from the model by
+:mod:`statecharts.semantics` (pinned to sismic's own functions by ``tests/test_semantics_orders.py``),
+so the generated code evaluates, exits and enters in exactly sismic's order
+(``sismic/interpreter/default.py``):
 
 - transition selection: eventless first, then the event's transitions; source states by depth
   (deepest first), then by name; per source, priority classes from high to low, guards in document
@@ -31,6 +32,7 @@ from generator.c_expressions import C_TYPES, CType, NameScope, Translator, float
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
 from generator.c_names import c_string, comment, identifier
 from hillclimb.errors import GenerationError
+from statecharts import semantics
 from statecharts.analysis.translatable import translation_findings
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, StateModel, TransitionModel
@@ -114,12 +116,12 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     """
     if not control_period > 0:
         raise GenerationError(f"control period must be > 0 s, got {control_period}", field="control_period")
-    sc = to_sismic(model)
+    to_sismic(model)  # sismic validates the chart (initials, memories) as it will run it
     names = list(model.states)
     ids = {n: i for i, n in enumerate(names)}
     taken: set[str] = set()
     enum = {n: identifier(n, taken, prefix="HC_S_") for n in names}
-    depth = {n: sc.depth_for(n) for n in names}
+    depth = {n: semantics.depth(model, n) for n in names}
     for finding in translation_findings(model):  # the rules `hillclimb check` reports (issue 10 item 1)
         raise GenerationError(f"{finding.element}: {finding.message}", file=finding.file, line=finding.line)
     leaves = _max_leaves(model, model.root)
@@ -191,7 +193,7 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
                 ),
             )
         )
-    transitions = [_transition(model, sc, t, enum, event_ids, translator) for t in model.transitions]
+    transitions = [_transition(model, t, enum, event_ids, translator) for t in model.transitions]
     by_source: dict[str, list[dict[str, Any]]] = {}
     for t, ctx in zip(model.transitions, transitions, strict=True):
         by_source.setdefault(t.source, []).append(ctx)
@@ -354,7 +356,6 @@ def _code(translator: Translator, code: str | None) -> list[str]:
 
 def _transition(
     model: ChartModel,
-    sc: Any,
     t: TransitionModel,
     enum: Mapping[str, str],
     event_ids: Mapping[str, str],
@@ -362,20 +363,9 @@ def _transition(
 ) -> dict[str, Any]:
     exits: list[str] = []
     enters: list[str] = []
-    if t.target is not None:  # sismic's _create_steps, with sismic's own tree functions
-        lca = sc.least_common_ancestor(t.source, t.target)
-        last = t.source
-        for state in sc.ancestors_for(t.source):
-            if state == lca:
-                break
-            last = state
-        exits = [enum[d] for d in sc.descendants_for(last)[::-1]] + [enum[last]]
-        entered = [t.target]
-        for state in sc.ancestors_for(t.target):
-            if state == lca:
-                break
-            entered.insert(0, state)
-        enters = [enum[e] for e in entered]
+    if t.target is not None:  # sismic's _create_steps (statecharts/semantics.py, pinned to sismic)
+        exits = [enum[d] for d in semantics.exited_by(model, t)]
+        enters = [enum[e] for e in semantics.entered_by(model, t)]
     what = t.describe()
     guard_line = t.code_lines.get("guard", t.line)
     action_line = t.code_lines.get("action", t.line)

@@ -26,6 +26,7 @@ from statecharts.expressions import check_chart_code
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.loader import default_navigation
 from statecharts.model import ChartModel, Finding, TransitionModel
+from statecharts.semantics import lca
 
 #: leaf states the generated C reports per step (``HC_MAX_ACTIVE`` of generator/c_layout.py).
 MAX_ACTIVE_LEAVES = 4
@@ -48,13 +49,6 @@ def max_leaves(model: ChartModel, name: str) -> int:
     if state.kind == "orthogonal":
         return sum(max_leaves(model, k) for k in kids)
     return max((max_leaves(model, k) for k in kids), default=1)
-
-
-def lca(model: ChartModel, source: str, target: str) -> str | None:
-    """sismic's ``least_common_ancestor``: the first strict ancestor of ``source`` that is a strict
-    ancestor of ``target`` (so a self-transition's LCA is the state's parent)."""
-    above_target = set(model.ancestors(target))
-    return next((a for a in model.ancestors(source) if a in above_target), None)
 
 
 def exits(model: ChartModel, t: TransitionModel, state: str) -> bool:
