@@ -32,17 +32,23 @@ class FunctionSignature:
     :ivar args: ``(argument name, type)`` pairs, types ``int``/``float``/``bool``.
     :ivar returns: result type.
     :ivar doc: one-paragraph description (what the C port must do).
+    :ivar pure: no side effect (the grid is not written): the C may evaluate such a call twice.
     """
 
     name: str
     args: tuple[tuple[str, ArgType], ...]
     returns: ArgType
     doc: str
+    pure: bool = True
+
+
+#: the functions that write the grid (a chart must not have them evaluated twice, see the C rules).
+_WRITES_GRID = ("mark_track", "mark_obstacle")
 
 
 def _sig(name: str, args: str, returns: ArgType, doc: str) -> FunctionSignature:
     pairs = tuple((a.split(":")[0].strip(), a.split(":")[1].strip()) for a in args.split(",") if a.strip())
-    return FunctionSignature(name, pairs, returns, doc)
+    return FunctionSignature(name, pairs, returns, doc, pure=name not in _WRITES_GRID)
 
 
 NAVIGATION_FUNCTIONS: dict[str, FunctionSignature] = {

@@ -86,3 +86,35 @@ def test_plain_sismic_preamble_literals_are_typed_declarations(tmp_path: Path) -
         "flag": ("bool", False),
     }
     assert _check_passes(path) and _generates(path, tmp_path / "out")[0]
+
+
+def test_operands_the_c_evaluates_twice_must_be_pure(tmp_path: Path) -> None:
+    grid = (
+        "GRID_CELLS: int = 11\n    CELL_SIZE: float = 350.0\n    N_DIRECTIONS: int = 18\n"
+        "    SEARCH_DISTANCE: float = 5000.0\n    OBSTACLE_DISTANCE: float = 200.0\n"
+        "    HILL_THRESHOLD: float = 0.02\n    x: float = 0.0\n    n: int = 0"
+    )
+    pure = _chart(tmp_path, "0 < wrap180(x) < 5", preamble=grid)
+    assert _check_passes(pure) and _generates(pure, tmp_path / "a")[0]
+    # mark_track writes the grid: a chained comparison would call it twice in C
+    path = _chart(tmp_path, "0 < mark_track(x, x, x, x) < 5", preamble=grid)
+    (f,) = [f for f in check_model(load_chart(path, lenient=True)) if f.severity == "error"]
+    assert (f.kind, f.line) == ("c", 19) and "evaluates its middle operands twice" in f.message
+    assert not _generates(path, tmp_path / "b")[0]
+
+
+def test_sismic_version_is_one_the_adapter_supports() -> None:
+    import re
+    import tomllib
+    from importlib.metadata import version
+
+    # the adapter reads sismic's private fields (_configuration, _evaluator._context, clock._time):
+    # pyproject bounds the versions it was checked with, and the installed one is inside
+    deps = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["dependencies"]
+    (spec,) = [d for d in deps if d.startswith("sismic")]
+    low, high = re.fullmatch(r"sismic>=([\d.]+),<([\d.]+)", spec).groups()  # type: ignore[union-attr]
+
+    def key(v: str) -> tuple[int, ...]:
+        return tuple(int(p) for p in v.split("."))
+
+    assert key(low) <= key(version("sismic")) < key(high)
