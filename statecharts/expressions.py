@@ -12,8 +12,17 @@ other than ``math.<fn>``.
 
 The **Moore check** (thesis 3.1): outputs are assigned only in ``on entry``.
 
-:func:`check_code` returns :class:`~statecharts.model.Finding` values (``hillclimb check`` lists them)
-and the names the code uses; the loader raises the first error as a :class:`ChartError`.
+Contract conditions (``before``/``after``/``always``) are expressions of the same subset, plus
+sismic's ``__old__.name`` (``after``/``always``) and ``sent('e')``/``received('e')``: sismic evaluates
+them, so they pass the same check (issue 12 item 1). Also refused: integer literals outside 64 bits
+and literal zero divisors (sismic raises, the C cannot have them). Findings of kind ``c`` are rules of
+the C translation only (an assignment that would change a variable's type, ``math.hypot``, operands
+the C evaluates twice with navigation side effects): sismic runs such code, ``generate`` and ``check``
+refuse it (:mod:`statecharts.analysis.translatable`).
+
+:func:`check_code` returns :class:`~statecharts.model.Finding` values (``hillclimb check`` lists them),
+the names the code uses and its typed tree (:mod:`statecharts.code`, ``None`` when it is outside the
+subset); the loader raises the first error as a :class:`ChartError` and keeps the trees on the model.
 """
 
 from __future__ import annotations

@@ -9,7 +9,9 @@ Reading guide for the C generator:
 - ``model.states`` is ordered depth-first in document order, root first; ``state.children`` keeps the
   YAML order. ``state.kind`` is one of :data:`STATE_KINDS`; ``state.initial`` names the initial child of
   a compound state (``None`` for the others); ``state.memory`` is the default target of a history
-  state (``None``: sismic then uses the parent's initial).
+  state (``None``: sismic 1.6.14 fails entering it before its parent was exited once; the C rules
+  accept it only where a model check proves that never happens, :mod:`statecharts.analysis.translatable`).
+- ``model.code`` holds the checked typed tree (:mod:`statecharts.code`) of every piece of code.
 - ``model.transitions`` is in document order (per source state: the order of its ``transitions:``
   list, which is the order sismic evaluates them in). ``target is None`` is an internal transition
   (no exit/entry). ``priority`` is sismic's integer (``high`` = 1, ``low`` = -1, default 0; higher first).
