@@ -360,8 +360,8 @@ def load_chart(
     :param lenient: do not raise for code outside the subset, Moore violations or preamble statements
         that are not declarations: collect them in :attr:`ChartModel.load_findings` (``hillclimb
         check``/``render`` report them). Structural errors still raise, and so does any contract
-        condition outside the subset: sismic would evaluate it (issue 12 item 1), so no command
-        accepts it.
+        condition with a construct outside the subset: sismic would evaluate it (issue 12 item 1), so
+        no command accepts it.
     :raises ChartError: malformed YAML/structure, bad declaration, code outside the subset, Moore violation.
 
     Rules of the C translation only (findings of kind ``c``, :mod:`statecharts.translatable`) never
@@ -397,7 +397,9 @@ def load_chart(
         model, navigation=default_navigation() if navigation is None else navigation
     )
     for finding in contract_findings(findings):
-        if finding.severity == "error":
+        # a construct outside the subset in a contract is refused by every command, even one that only
+        # draws the chart; an undeclared name (sismic charts create variables in actions) is a finding
+        if finding.severity == "error" and (not lenient or finding.kind in ("subset", "syntax")):
             raise finding.to_error()
     for finding in findings:
         if finding.severity == "error" and finding.kind != "c" and not lenient:

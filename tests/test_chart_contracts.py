@@ -96,3 +96,15 @@ def test_checked_contracts_run_in_sismic(tmp_path: Path) -> None:
     assert ctx["n"] == 1
     with pytest.raises(ContractError, match="n < 2"):
         interp.execute_once()  # n -> 2 breaks the root's invariant
+
+
+def test_an_undeclared_name_in_a_contract_is_a_finding_for_drawing(tmp_path: Path) -> None:
+    # sismic's own charts create variables in actions; drawing them is harmless, running them is not
+    from statecharts.analysis import check_model
+
+    path = _chart(tmp_path, "timer >= 0")
+    model = load_chart(path, lenient=True)
+    (f,) = [f for f in check_model(model) if f.severity == "error"]
+    assert (f.kind, f.element, f.line) == ("undeclared", "state root (contract always)", 9)
+    with pytest.raises(ChartError, match="name 'timer' is not declared"):
+        load_chart(path)
