@@ -55,6 +55,9 @@ class ChartCoverage:
             depth = len(self.model.ancestors(name))
             mark = " " if covered[name] else "✗"
             lines.append(f"{mark} {'  ' * depth}{name:<{36 - 2 * depth}} {ticks:>7}")
+        if any(covered[n] and not ticks for n, ticks in self.state_ticks.items()):
+            lines.append("  (covered with 0 ticks: active only before the first recorded step, or as the")
+            lines.append("   source of a fired transition)")
         lines.append("transitions                             fired")
         for t in self.model.transitions:
             fired = self.transition_fired[t.index]

@@ -65,6 +65,7 @@ def test_the_initial_configuration_and_fired_sources_count_as_visited() -> None:
     cov = coverage_from_labels(m, [f"{first.target}"], [first.label])
     assert cov.states["Paused"] and cov.states["Paused Ready"]
     assert cov.state_ticks["Paused Ready"] == 0  # no recorded tick, still covered
+    assert "  (covered with 0 ticks: active only before the first recorded step, or as the" in cov.table()
 
 
 def test_internal_transitions_are_named_as_such() -> None:
