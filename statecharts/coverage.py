@@ -121,7 +121,9 @@ def initial_configuration(model: ChartModel) -> list[str]:
     todo = [model.root]
     while todo:
         name = todo.pop()
-        state = model.states[name]
+        state = model.states.get(name)
+        if state is None:  # a bad initial/memory: `check` reports it; nothing is entered there
+            continue
         if state.is_history:
             if state.memory is not None:
                 todo.append(state.memory)
