@@ -680,7 +680,8 @@ def check_chart_code(model: ChartModel, *, navigation: Mapping[str, object]) -> 
         declarations=model.declarations,
         navigation=navigation,
         states=frozenset(model.states),
-        events=model.events,
+        # the events transitions handle (model.events also holds the sent ones, once loaded)
+        events=frozenset(t.event for t in model.transitions if t.event),
     )
     total = CodeUse()
     for key, (element, role, code, line, file) in zip(model.code_keys(), model.iter_code(), strict=True):

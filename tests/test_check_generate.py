@@ -60,6 +60,7 @@ def _chart(tmp_path: Path, code: str, *, key: str = "guard", preamble: str = "x:
         ("action", "x %= 0", "zero", "divides by a literal zero"),
         ("action", "n = x", "c", "assigns a float expression to int n"),
         ("action", "x = math.hypot(x, x)", "c", "math.hypot is computed by CPython's own algorithm"),
+        ("action", "send('nobody')", "event", "no transition of the chart handles event 'nobody'"),
     ],
 )
 def test_check_catches_what_the_compiler_refuses(
