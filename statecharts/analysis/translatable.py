@@ -141,27 +141,29 @@ def c_findings(model: ChartModel) -> list[Finding]:
                 )
             )
     leaves = max_leaves(model, model.root)
+    root = model.states[model.root]
     if leaves > MAX_ACTIVE_LEAVES:
         findings.append(
             Finding(
                 "c",
                 "error",
                 f"state {model.root}",
-                model.source,
-                None,
+                root.file,
+                root.line,
                 f"up to {leaves} leaf states can be active at once; the generated C reports at most "
                 f"{MAX_ACTIVE_LEAVES} (HC_MAX_ACTIVE)",
             )
         )
     for e in sorted(model.events):
         if e in INPUTS and INPUTS[e].type != "bool":
+            first = next((t for t in model.transitions if t.event == e), None)
             findings.append(
                 Finding(
                     "c",
                     "error",
                     f"event {e}",
-                    model.source,
-                    None,
+                    first.file if first else model.source,
+                    first.line if first else None,
                     f"event {e!r} is named like the {INPUTS[e].type} input {e}; only bool inputs "
                     "arrive as events",
                 )
