@@ -119,3 +119,46 @@ def test_sismic_version_is_one_the_adapter_supports() -> None:
         return tuple(int(p) for p in v.split("."))
 
     assert key(low) <= key(version("sismic")) < key(high)
+
+
+#: code and structure that check and generate must judge alike (some refused, most accepted)
+_SNIPPETS = (
+    "1/0", "n // 0", "99999999999999999999999", "send('zz')", "send('go')", "active('Nope')",
+    "math.hypot(1.0, 2.0)", "1 if True else 2.5", "not not bumpLeft", "-(-1)", "min(1)", "abs()",
+    "mark_track(1, 2, 3, 4) or 1", "0 < wrap180(1) < 3", "True", "leftWheelSpeed", "1e999", "after(1)",
+    "leftWheelSpeed = 1.5", "leftWheelSpeed = 3", "x = 1.5", "d0 = 0.5", "wallSignal > 100", "[c for c in x]",
+    "netDistance // 3", "math.floor(2.5) > 1", "x.y", "f(a=1)",
+)  # fmt: skip
+_STRUCTURE = ("", "deep history", "shallow history", "final", "high", "H", "go")
+
+
+def test_check_and_generate_agree_on_mutants(tmp_path: Path) -> None:
+    import random
+    import re
+
+    rng = random.Random(20261215)  # seeded: the same mutants every run
+    sources = [p for p in CHARTS if p.parent.name in ("charts", "semantics")]
+    judged = refused = 0
+    for k in range(60):
+        source = rng.choice(sources)
+        folder = tmp_path / f"m{k}"
+        folder.mkdir()
+        for sibling in source.parent.glob("*.yaml"):  # includes resolve beside the chart
+            (folder / sibling.name).write_text(sibling.read_text())
+        text = source.read_text()
+        if k % 2:
+            spots = list(re.finditer(r"(guard|action|on entry|on exit): (.+)", text))
+            choice = rng.choice(_SNIPPETS)
+        else:
+            spots = list(re.finditer(r"(memory|initial|priority|target|type|event): (.+)", text))
+            choice = rng.choice([*_STRUCTURE, *re.findall(r"name: (.+)", text)])
+        if not spots:
+            continue
+        spot = rng.choice(spots)
+        chart = folder / source.name
+        chart.write_text(text[: spot.start(2)] + choice + text[spot.end(2) :])
+        generated, why = _generates(chart, folder / "out")
+        assert _check_passes(chart) == generated, (source.name, spot.group(0), choice, why)
+        judged += 1
+        refused += not generated
+    assert judged >= 50 and 5 <= refused <= judged - 5  # both verdicts occur
