@@ -79,7 +79,7 @@ class NameScope:
     :ivar events: event name → C event id.
     :ivar navigation: navigation function → (C call prefix taking the arguments, result type, pure).
     :ivar event_params: ``(event, parameter)`` → (C member of an event record's ``args``, type)
-        (:mod:`generator.c_events`).
+        (:attr:`statecharts.model.ChartModel.event_parameters`).
     """
 
     names: Mapping[str, tuple[str, CType, bool]]

@@ -14,6 +14,7 @@ read the version with ``importlib.metadata.version("sismic")``. Its BDD step pat
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -22,9 +23,18 @@ from ruamel.yaml.comments import CommentedMap
 
 from hillclimb.errors import ChartError
 from statecharts.declarations import apply_params, merge_declarations, parse_preamble
-from statecharts.expressions import check_chart_code
+from statecharts.expressions import check_chart_code, contract_findings
 from statecharts.interface import INPUTS, OUTPUTS
-from statecharts.model import ChartModel, Contracts, Declaration, StateKind, StateModel, TransitionModel
+from statecharts.model import (
+    ChartModel,
+    Contracts,
+    Declaration,
+    EventParameter,
+    Finding,
+    StateKind,
+    StateModel,
+    TransitionModel,
+)
 from statecharts.yaml_source import (
     checked_mapping,
     code_line,
@@ -82,6 +92,8 @@ class _Build:
     aliases: dict[str, dict[str, str]] = field(default_factory=dict)
     including: tuple[Path, ...] = ()
     lenient: bool = False
+    #: problems collected instead of raised (``lenient``), see :attr:`ChartModel.load_findings`.
+    findings: list[Finding] = field(default_factory=list)
 
 
 def _chart_root(path: Path, build: _Build) -> tuple[CommentedMap, CommentedMap]:
@@ -99,7 +111,10 @@ def _chart_root(path: Path, build: _Build) -> tuple[CommentedMap, CommentedMap]:
     preamble = scalar_text(chart, "preamble", "statechart", file=path)
     if preamble is not None:
         decls = parse_preamble(
-            chart["preamble"], file=str(path), line=code_line(chart, "preamble"), lenient=build.lenient
+            chart["preamble"],
+            file=str(path),
+            line=code_line(chart, "preamble"),
+            findings=build.findings if build.lenient else None,
         )
         merge_declarations(build.declarations, decls)
     return chart, chart["root state"]
@@ -343,9 +358,15 @@ def load_chart(
     :param params: ``--param`` overrides, ``{NAME: VALUE-string}``, parsed by the declared type.
     :param navigation: registry of navigation functions (name → signature) the chart may call;
         default :func:`default_navigation`.
-    :param lenient: do not raise for code outside the subset or Moore violations (``hillclimb check``
-        reports them as findings); structural errors still raise.
+    :param lenient: do not raise for code outside the subset, Moore violations or preamble statements
+        that are not declarations: collect them in :attr:`ChartModel.load_findings` (``hillclimb
+        check``/``render`` report them). Structural errors still raise, and so does any contract
+        condition with a construct outside the subset: sismic would evaluate it (issue 12 item 1), so
+        no command accepts it.
     :raises ChartError: malformed YAML/structure, bad declaration, code outside the subset, Moore violation.
+
+    Rules of the C translation only (findings of kind ``c``, :mod:`statecharts.translatable`) never
+    raise here: sismic runs such charts; ``generate`` and ``check`` refuse them.
     :raises ParameterError: unknown parameter, badly typed value or value outside its range.
     """
     path = Path(path)
@@ -354,6 +375,13 @@ def load_chart(
     root_name = _state(root, parent=None, file=path, line=yaml_line(chart, "root state"), build=build)
     _check_structure(build)
     apply_params(build.declarations, dict(params or {}), file=str(path))
+    pairs = Counter((t["source"], t["target"]) for t in build.transitions)
+    seen: Counter[tuple[str, str | None]] = Counter()
+    for t in build.transitions:
+        pair = (t["source"], t["target"])
+        if pairs[pair] > 1:  # distinct trace labels, so coverage counts each (issue 10)
+            seen[pair] += 1
+            t["ordinal"] = seen[pair]
     transitions = tuple(TransitionModel(index=i, **t) for i, t in enumerate(build.transitions))
     events = frozenset(t.event for t in transitions if t.event)
     model = ChartModel(
@@ -369,8 +397,13 @@ def load_chart(
     findings, use = check_chart_code(
         model, navigation=default_navigation() if navigation is None else navigation
     )
+    for finding in contract_findings(findings):
+        # a construct outside the subset in a contract is refused by every command, even one that only
+        # draws the chart; an undeclared name (sismic charts create variables in actions) is a finding
+        if finding.severity == "error" and (not lenient or finding.kind in ("subset", "syntax")):
+            raise finding.to_error()
     for finding in findings:
-        if finding.severity == "error" and not lenient:
+        if finding.severity == "error" and finding.kind != "c" and not lenient:
             raise finding.to_error()
     return replace(
         model,
@@ -379,4 +412,11 @@ def load_chart(
         outputs_used=frozenset(use.assigned & OUTPUTS.keys()),
         navigation_used=frozenset(use.called),
         uses_math=use.uses_math,
+        load_findings=tuple(build.findings),
+        code=use.trees,
+        event_parameters=tuple(
+            EventParameter(e, p, t, i, origin[0] or str(path), origin[1])  # type: ignore[arg-type]
+            for i, ((e, p), t) in enumerate(sorted(use.event_types.items()))
+            for origin in [use.event_origins[(e, p)]]
+        ),
     )

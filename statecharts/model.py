@@ -9,7 +9,9 @@ Reading guide for the C generator:
 - ``model.states`` is ordered depth-first in document order, root first; ``state.children`` keeps the
   YAML order. ``state.kind`` is one of :data:`STATE_KINDS`; ``state.initial`` names the initial child of
   a compound state (``None`` for the others); ``state.memory`` is the default target of a history
-  state (``None``: sismic then uses the parent's initial).
+  state (``None``: sismic 1.6.14 fails entering it before its parent was exited once; the C rules
+  accept it only where a model check proves that never happens, :mod:`statecharts.analysis.translatable`).
+- ``model.code`` holds the checked typed tree (:mod:`statecharts.code`) of every piece of code.
 - ``model.transitions`` is in document order (per source state: the order of its ``transitions:``
   list, which is the order sismic evaluates them in). ``target is None`` is an internal transition
   (no exit/entry). ``priority`` is sismic's integer (``high`` = 1, ``low`` = -1, default 0; higher first).
@@ -31,6 +33,7 @@ from types import MappingProxyType
 from typing import Literal
 
 from hillclimb.errors import ChartError
+from statecharts.code import Code
 
 StateKind = Literal["basic", "compound", "orthogonal", "final", "shallow_history", "deep_history"]
 #: every value of :attr:`StateModel.kind`.
@@ -130,6 +133,9 @@ class TransitionModel:
     index: int
     #: YAML line of the first line of each code role (``guard``, ``action``) present.
     code_lines: Mapping[str, int] = field(default_factory=dict)
+    #: 1-based rank among the transitions with the same source and target when there are several
+    #: (their trace labels differ by it), else 0.
+    ordinal: int = 0
 
     @property
     def internal(self) -> bool:
@@ -137,8 +143,15 @@ class TransitionModel:
 
     @property
     def label(self) -> str:
-        """The trace label: ``source->target`` (``source->`` for an internal transition)."""
-        return f"{self.source}->{self.target or ''}"
+        """The trace label: ``source->target`` (``source->`` for an internal transition), with
+        ``#ordinal`` when several transitions share source and target (each its own coverage row)."""
+        return f"{self.source}->{self.target or ''}" + (f"#{self.ordinal}" if self.ordinal else "")
+
+    @property
+    def display(self) -> str:
+        """Name in reports: ``source->target``, ``source (internal)``, plus `` #ordinal``."""
+        what = f"{self.source} (internal)" if self.target is None else f"{self.source}->{self.target}"
+        return what + (f" #{self.ordinal}" if self.ordinal else "")
 
     def describe(self) -> str:
         """Human name for messages, e.g. ``transition Drive -> Test for Hill``."""
@@ -148,6 +161,18 @@ class TransitionModel:
             else f"internal transition of {self.source}"
         )
         return what + (f" on {self.event}" if self.event else "")
+
+
+def split_label(label: str) -> tuple[str, str, int]:
+    """``(source, target, ordinal)`` of a trace label (:attr:`TransitionModel.label`); ``target`` is
+    ``""`` for an internal transition, ``ordinal`` 0 when the label carries none (traces written before
+    transitions had ordinals, or a pair of states with one transition)."""
+    head, sep, tail = label.rpartition("#")
+    ordinal = 0
+    if sep and tail.isdigit() and "->" in head:
+        label, ordinal = head, int(tail)
+    source, _, target = label.partition("->")
+    return source, target, ordinal
 
 
 @dataclass(frozen=True)
@@ -170,6 +195,24 @@ class Declaration:
     comment: str
     line: int
     file: str
+
+
+@dataclass(frozen=True)
+class EventParameter:
+    """One typed parameter of one event (``send('E', p=value)``, ``event.p``), inferred by the code
+    checks (:mod:`statecharts.expressions`, "Event parameters").
+
+    :ivar event: the event's name; :ivar name: the parameter's name (a Python identifier).
+    :ivar type: its chart type; :ivar index: its id in the C tables (sorted by event, then name).
+    :ivar file, line: where its type was inferred from.
+    """
+
+    event: str
+    name: str
+    type: ChartType
+    index: int
+    file: str
+    line: int
 
 
 @dataclass(frozen=True)
@@ -235,6 +278,15 @@ class ChartModel:
     outputs_used: frozenset[str] = frozenset()
     navigation_used: frozenset[str] = frozenset()
     uses_math: bool = False
+    #: problems the loader found and (collecting, ``lenient=True``) did not raise: preamble statements
+    #: outside the declarations, code outside the subset; :func:`statecharts.analysis.check_model`
+    #: reports them.
+    load_findings: tuple[Finding, ...] = ()
+    #: the typed tree of every piece of code the checks accepted (:mod:`statecharts.code`), by
+    #: :meth:`code_keys` / :meth:`contract_keys`; built once by the loader.
+    code: Mapping[tuple[str, object, str], Code] = field(default_factory=dict)
+    #: the typed parameters of the chart's events, sorted by (event, name); built once by the loader.
+    event_parameters: tuple[EventParameter, ...] = ()
     _by_source: Mapping[str, tuple[TransitionModel, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -306,6 +358,53 @@ class ChartModel:
             if t.action:
                 yield t.describe(), "action", t.action, t.code_lines.get("action", t.line), t.file
 
+    def code_keys(self) -> Iterator[tuple[str, object, str]]:
+        """The key in :attr:`code` of each piece :meth:`iter_code` yields, in the same order:
+        ``("state", name, role)`` or ``("transition", index, role)``."""
+        for s in self.states.values():
+            for role, text in (("entry", s.on_entry), ("exit", s.on_exit)):
+                if text:
+                    yield "state", s.name, role
+        for t in self.transitions:
+            for role, text in (("guard", t.guard), ("action", t.action)):
+                if text:
+                    yield "transition", t.index, role
+
+    def contract_keys(self) -> Iterator[tuple[str, object, str]]:
+        """The key in :attr:`code` of each condition :meth:`iter_contracts` yields, in the same
+        order: ``(owner kind, name or index, "before:0")`` …"""
+        owners: list[tuple[str, object, Contracts]] = [
+            ("state", s.name, s.contracts) for s in self.states.values()
+        ]
+        owners += [("transition", t.index, t.contracts) for t in self.transitions]
+        for kind, owner, contracts in owners:
+            for role, conditions in (
+                ("before", contracts.preconditions),
+                ("after", contracts.postconditions),
+                ("always", contracts.invariants),
+            ):
+                for i in range(len(conditions)):
+                    yield kind, owner, f"{role}:{i}"
+
+    def tree(self, kind: str, owner: object, role: str) -> Code | None:
+        """The checked typed tree of one piece of code (see :meth:`code_keys`), ``None`` when the
+        chart has no such code or it is outside the subset (a leniently loaded chart)."""
+        return self.code.get((kind, owner, role))
+
+    def iter_contracts(self) -> Iterator[tuple[str, str, str, int, str]]:
+        """Every contract condition as ``(element, role, code, line, file)``; ``role`` is ``before``,
+        ``after`` or ``always`` (sismic's precondition, postcondition, invariant)."""
+        owners: list[tuple[str, Contracts]] = [(f"state {s.name}", s.contracts) for s in self.states.values()]
+        owners += [(t.describe(), t.contracts) for t in self.transitions]
+        for element, contracts in owners:
+            for role, conditions in (
+                ("before", contracts.preconditions),
+                ("after", contracts.postconditions),
+                ("always", contracts.invariants),
+            ):
+                for c in conditions:
+                    yield element, role, c.code, c.line, c.file
+
     def machine(self, name: str) -> ChartModel:
         """The sub-chart rooted at compound state ``name`` (for ``render --machine``).
 
@@ -327,7 +426,13 @@ class ChartModel:
         kept = [
             t for t in self.transitions if t.source in inside and (t.target is None or t.target in inside)
         ]
+        renumber = {t.index: i for i, t in enumerate(kept)}
         kept = [replace(t, index=i) for i, t in enumerate(kept)]
+        code = {
+            (kind, renumber[owner] if kind == "transition" else owner, role): tree  # type: ignore[index]
+            for (kind, owner, role), tree in self.code.items()
+            if (owner in renumber if kind == "transition" else owner in inside)
+        }
         return ChartModel(
             name=name,
             description=state.name,
@@ -341,4 +446,6 @@ class ChartModel:
             outputs_used=self.outputs_used,
             navigation_used=self.navigation_used,
             uses_math=self.uses_math,
+            code=code,
+            event_parameters=self.event_parameters,
         )

@@ -1,4 +1,4 @@
-"""Typed event parameters in the C (generator/c_events.py): inference, refusals, and sismic agreement."""
+"""Typed event parameters in the C (inferred by statecharts/expressions.py): refusals, sismic agreement."""
 
 from __future__ import annotations
 

@@ -58,10 +58,9 @@ REFUSED = {
     "heating_property": "reads event.event.name: the meta-events a sismic property statechart receives",
     "tester_elevator_7th_floor_never_reached": "event.state of sismic's meta-event 'state entered'",
     "tester_elevator_moves_after_10s": "event.state of sismic's meta-event 'state entered'",
-    "microwave": "found 'POWER_VALUES = [300, 600, 900, 1200, 1500]' (or sismic's 'name = literal'; C has no "
-    "lists",
+    "microwave": "found 'POWER_VALUES = [300, 600, 900, 1200, 1500]' (C has no lists",
     "microwave_with_contracts": "found 'POWER_VALUES = [300, 600, 900, 1200, 1500]'",
-    "writer_options": "found 'output = []' (or sismic's 'name = literal'; C has no lists",
+    "writer_options": "found 'output = []' (C has no lists",
     "stopwatch_external": "call of stopwatch.reset is outside the C-translatable subset: a method of a "
     "Python object",
     "timer": "print() writes to Python's console, which a C controller does not have",
