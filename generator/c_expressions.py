@@ -1,4 +1,5 @@
-"""Translate chart code (the Python subset of :mod:`statecharts.expressions`) into exact C99.
+"""Translate chart code into exact C99, from its checked typed tree (:mod:`statecharts.code`, built
+once by :mod:`statecharts.expressions`; issue 10 item 2: no second walk of the Python syntax).
 
 Exact means: for every input the C value equals the value sismic computes by ``eval``/``exec`` (within
 the documented limits: Python ints are unbounded, C ints are ``int64_t``; where Python raises, C
@@ -19,26 +20,27 @@ continues with a defined value, see ``docs``/module notes below). The rules:
 - an assignment may widen (``bool`` → ``int`` → ``float``) but never narrow: a ``float`` expression
   assigned to an ``int`` variable or output would change the variable's Python type, which C cannot do.
 
-Anything else is a :class:`~hillclimb.errors.GenerationError` naming the element, the role and the
-construct, with the YAML file and line.
+The checker has already refused what C cannot have (kind ``c`` findings, which ``generate`` refuses
+first); the :class:`~hillclimb.errors.GenerationError` raised here names the element, the role and the
+construct, with the YAML file and line, for a tree the checks did not build (defence in depth).
 """
 
 from __future__ import annotations
 
-import ast
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Literal
 
+import statecharts.code as nodes
 from hillclimb.errors import GenerationError
 
 CType = Literal["bool", "int", "float"]
 _RANK = {"bool": 0, "int": 1, "float": 2}
 #: C spelling of each chart type.
 C_TYPES: Mapping[str, str] = {"bool": "int", "int": "int64_t", "float": "double"}
-_ARITH = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}
-_CMP = {ast.Eq: "==", ast.NotEq: "!=", ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
+_ARITH = ("+", "-", "*")
+_CMP = ("==", "!=", "<", "<=", ">", ">=")
 #: libm functions with the same name, arity and double result in Python and C.
 _LIBM = {"sqrt": 1, "sin": 1, "cos": 1, "tan": 1, "atan2": 2, "fabs": 1, "fmod": 2}
 _INT64 = (-(2**63), 2**63 - 1)
@@ -134,47 +136,40 @@ class Translator:
         self.file, self.line, self.source_state = file, line, source_state
         self.trigger = trigger
 
-    def fail(self, node: ast.AST | None, message: str) -> GenerationError:
-        line = self.line + (getattr(node, "lineno", 1) - 1 if node is not None else 0)
+    def fail(self, node: nodes.Expr | nodes.Stmt | None, message: str) -> GenerationError:
+        line = self.line + (node.line - 1 if node is not None else 0)
         return GenerationError(f"{self.element} ({self.role}): {message}", file=self.file, line=line)
 
     # -- entry points ------------------------------------------------------------------------------
-    def guard(self, code: str) -> str:
-        """C condition of a guard expression."""
-        tree = self._parse(code, "eval")
-        assert isinstance(tree, ast.Expression)
-        return self.truth(tree.body).code
+    def guard(self, tree: nodes.Code | None) -> str:
+        """C condition of a checked guard."""
+        if tree is None or tree.expression is None:
+            raise self.fail(None, "the guard has no checked tree (it is outside the C-translatable subset)")
+        return self.truth(tree.expression).code
 
-    def statements(self, code: str, *, indent: str = "    ") -> list[str]:
-        """C statement lines of an action."""
-        tree = self._parse(code, "exec")
-        assert isinstance(tree, ast.Module)
+    def statements(self, tree: nodes.Code | None, *, indent: str = "    ") -> list[str]:
+        """C statement lines of a checked action (entry/exit code, transition action)."""
+        if tree is None or tree.expression is not None:
+            raise self.fail(None, "the code has no checked tree (it is outside the C-translatable subset)")
         out: list[str] = []
-        for stmt in tree.body:
+        for stmt in tree.statements:
             out += self.statement(stmt, indent)
         return out
 
-    def _parse(self, code: str, mode: str) -> ast.mod:
-        try:
-            return ast.parse(code.strip(), mode=mode)
-        except SyntaxError as exc:
-            raise self.fail(None, f"invalid Python ({exc.msg})") from None
-
     # -- statements --------------------------------------------------------------------------------
-    def statement(self, node: ast.stmt, indent: str) -> list[str]:
-        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
-            return [indent + self.assign(node.targets[0], self.expr(node.value), node)]
-        if isinstance(node, ast.AugAssign) and isinstance(node.target, ast.Name):
-            value = self.binop(
-                node.op, self.name(ast.Name(node.target.id, lineno=node.lineno)), self.expr(node.value), node
-            )
+    def statement(self, node: nodes.Stmt, indent: str) -> list[str]:
+        if isinstance(node, nodes.Assign):
+            value = self.expr(node.value)
+            if node.op is not None:
+                current = self.name(nodes.Name(node.target, None, "declaration", node.line))
+                value = self.binop(node.op, current, value, node)
             return [indent + self.assign(node.target, value, node)]
-        if isinstance(node, ast.If):
+        if isinstance(node, nodes.If):
             lines = [f"{indent}if ({self.truth(node.test).code}) {{"]
             for stmt in node.body:
                 lines += self.statement(stmt, indent + "    ")
             orelse = node.orelse
-            while len(orelse) == 1 and isinstance(orelse[0], ast.If):  # elif chain
+            while len(orelse) == 1 and isinstance(orelse[0], nodes.If):  # elif chain
                 lines.append(f"{indent}}} else if ({self.truth(orelse[0].test).code}) {{")
                 for stmt in orelse[0].body:
                     lines += self.statement(stmt, indent + "    ")
@@ -184,83 +179,86 @@ class Translator:
                 for stmt in orelse:
                     lines += self.statement(stmt, indent + "    ")
             return lines + [f"{indent}}}"]
-        if isinstance(node, ast.Expr) and isinstance(node.value, ast.Call):
-            call = node.value
-            if isinstance(call.func, ast.Name) and call.func.id == "send":
-                return self.send(call, indent)
-            return [f"{indent}(void){self.expr(call).code};"]
-        if isinstance(node, ast.Pass):
-            return [f"{indent}/* pass */"]
-        raise self.fail(node, f"statement {type(node).__name__} cannot be translated to C")
+        if isinstance(node, nodes.Do):
+            if node.call.func == "send":
+                return self.send(node.call, indent)
+            return [f"{indent}(void){self.expr(node.call).code};"]
+        return [f"{indent}/* pass */"]
 
-    def assign(self, target: ast.Name, value: CExpr, node: ast.AST) -> str:
-        entry = self.scope.names.get(target.id)
+    def assign(self, target: str, value: CExpr, node: nodes.Stmt) -> str:
+        entry = self.scope.names.get(target)
         if entry is None or not entry[2]:
-            raise self.fail(node, f"{target.id} cannot be assigned")
+            raise self.fail(node, f"{target} cannot be assigned")
         lvalue, ttype, _ = entry
         if _RANK[value.type] > _RANK[ttype]:
             raise self.fail(
                 node,
-                f"assigns a {value.type} expression to {ttype} {target.id}: in Python the "
+                f"assigns a {value.type} expression to {ttype} {target}: in Python the "
                 f"variable would become a {value.type}, a typed C variable cannot "
                 "(declare it float, or convert with math.floor/math.ceil)",
             )
         code = value.code if value.type == ttype else f"({C_TYPES[ttype]})({value.code})"
         return f"{lvalue} = {code};"
 
-    def send(self, call: ast.Call, indent: str) -> list[str]:
+    def send(self, call: nodes.Call, indent: str) -> list[str]:
         """``send('e', p=v)``: an event record, parameters in keyword order (Python evaluates them so)."""
-        arg = call.args[0] if len(call.args) == 1 else None
-        if (
-            not (isinstance(arg, ast.Constant) and isinstance(arg.value, str))
-            or arg.value not in self.scope.events
-        ):
+        if call.text is None or call.text not in self.scope.events:
             raise self.fail(call, "send() needs one event name of the chart")
         lines = [
             f"{indent}{{",
             f"{indent}    hc_event_t sent;",
             f"{indent}    memset(&sent, 0, sizeof sent);",
-            f"{indent}    sent.id = {self.scope.events[arg.value]};",
+            f"{indent}    sent.id = {self.scope.events[call.text]};",
         ]
-        for keyword in call.keywords:
-            entry = self.scope.event_params.get((arg.value, keyword.arg or ""))
+        for name, tree in call.keywords:
+            entry = self.scope.event_params.get((call.text, name))
             if entry is None:
-                raise self.fail(call, f"send({arg.value!r}): parameter {keyword.arg} has no C type")
+                raise self.fail(call, f"send({call.text!r}): parameter {name} has no C type")
             member, ptype = entry
-            value = self.expr(keyword.value)
+            value = self.expr(tree)
             if _RANK[value.type] > _RANK[ptype]:
-                raise self.fail(
-                    call, f"send({arg.value!r}): {keyword.arg} is a {ptype}, the value a {value.type}"
-                )
+                raise self.fail(call, f"send({call.text!r}): {name} is a {ptype}, the value a {value.type}")
             code = value.code if value.type == ptype else f"({C_TYPES[ptype]})({value.code})"
             lines.append(f"{indent}    sent.args.{member} = {code};")
         return [*lines, f"{indent}    hc_send(c, &sent);", f"{indent}}}"]
 
-    def _Attribute(self, node: ast.Attribute) -> CExpr:  # noqa: N802
-        """``event.p``: the parameter of the event the running step considers (sismic's ``event``)."""
-        if not (isinstance(node.value, ast.Name) and node.value.id == "event") or self.trigger is None:
-            raise self.fail(node, f"{ast.unparse(node)} cannot be translated to C")
-        entry = self.scope.event_params.get((self.trigger, node.attr))
-        if entry is None:
-            raise self.fail(node, f"event.{node.attr} of {self.trigger!r} has no C type")
-        return CExpr(f"c->current.args.{entry[0]}", entry[1])
-
     # -- expressions -------------------------------------------------------------------------------
-    def truth(self, node: ast.expr) -> CExpr:
+    def truth(self, node: nodes.Expr) -> CExpr:
         """``node`` where only its truth value matters (C's non-zero test equals Python's ``bool``)."""
-        if isinstance(node, ast.BoolOp):
-            op = " && " if isinstance(node.op, ast.And) else " || "
+        if isinstance(node, nodes.BoolOp):
+            op = " && " if node.op == "and" else " || "
             parts = [self.truth(v) for v in node.values]
             return CExpr("(" + op.join(p.code for p in parts) + ")", "bool", pure=all(p.pure for p in parts))
         return self.expr(node)
 
-    def expr(self, node: ast.expr) -> CExpr:
-        handler: Callable[[ast.expr], CExpr] | None = getattr(self, f"_{type(node).__name__}", None)
-        if handler is None:
-            raise self.fail(node, f"{type(node).__name__} cannot be translated to C")
-        return handler(node)
+    def expr(self, node: nodes.Expr) -> CExpr:  # noqa: C901 - one case per node kind
+        if isinstance(node, nodes.Const):
+            return self.constant(node)
+        if isinstance(node, nodes.Name):
+            return self.name(node)
+        if isinstance(node, nodes.EventParam):
+            return self.event_parameter(node)
+        if isinstance(node, nodes.Unary):
+            return self.unary(node)
+        if isinstance(node, nodes.Binary):
+            return self.binop(node.op, self.expr(node.left), self.expr(node.right), node)
+        if isinstance(node, nodes.BoolOp):
+            return self.boolop(node)
+        if isinstance(node, nodes.Compare):
+            return self.compare(node)
+        if isinstance(node, nodes.IfExp):
+            test, body, orelse = self.truth(node.test), self.expr(node.body), self.expr(node.orelse)
+            return CExpr(
+                f"({test.code} ? {body.code} : {orelse.code})",
+                join(body.type, orelse.type),
+                body.wide and orelse.wide,
+                test.pure and body.pure and orelse.pure,
+            )
+        if isinstance(node, nodes.Call):
+            return self.call(node)
+        raise self.fail(node, f"{type(node).__name__} cannot be translated to C")  # __old__: contracts only
 
-    def _Constant(self, node: ast.Constant) -> CExpr:  # noqa: N802 - ast node names
+    def constant(self, node: nodes.Const) -> CExpr:
         value = node.value
         if isinstance(value, bool):
             return CExpr("1" if value else "0", "bool", wide=False)
@@ -269,49 +267,43 @@ class Translator:
                 return int_literal(value)
             except ValueError as exc:
                 raise self.fail(node, str(exc)) from None
-        if isinstance(value, float):
-            return CExpr(float_literal(value), "float")
-        raise self.fail(node, f"constant {value!r} cannot be translated to C")
+        return CExpr(float_literal(value), "float")
 
-    def _Name(self, node: ast.Name) -> CExpr:  # noqa: N802
-        return self.name(node)
-
-    def name(self, node: ast.Name) -> CExpr:
+    def name(self, node: nodes.Name) -> CExpr:
         entry = self.scope.names.get(node.id)
         if entry is None:
             raise self.fail(node, f"name {node.id!r} has no C equivalent")
         return CExpr(entry[0], entry[1])
 
-    def _UnaryOp(self, node: ast.UnaryOp) -> CExpr:  # noqa: N802
-        if isinstance(node.op, ast.Not):
+    def event_parameter(self, node: nodes.EventParam) -> CExpr:
+        """``event.p``: the parameter of the event the running step considers (sismic's ``event``)."""
+        entry = self.scope.event_params.get((node.event, node.name))
+        if entry is None or node.event != self.trigger:
+            raise self.fail(node, f"event.{node.name} of {node.event!r} has no C type")
+        return CExpr(f"c->current.args.{entry[0]}", entry[1])
+
+    def unary(self, node: nodes.Unary) -> CExpr:
+        if node.op == "not":
             inner = self.truth(node.operand)
             return CExpr(f"(!{inner.code})", "bool", pure=inner.pure)
         inner = self.expr(node.operand)
         rtype: CType = "float" if inner.type == "float" else "int"
-        if isinstance(node.op, ast.UAdd):
+        if node.op == "+":
             code = inner.code if inner.type != "bool" else f"(int64_t){inner.code}"
             return CExpr(code, rtype, inner.wide or inner.type == "bool", inner.pure)
-        if isinstance(node.op, ast.USub):
-            return CExpr(f"(-{inner.code})", rtype, inner.wide, inner.pure)
-        raise self.fail(node, f"unary {type(node.op).__name__} cannot be translated to C")
+        return CExpr(f"(-{inner.code})", rtype, inner.wide, inner.pure)
 
-    def _BinOp(self, node: ast.BinOp) -> CExpr:  # noqa: N802
-        return self.binop(node.op, self.expr(node.left), self.expr(node.right), node)
-
-    def binop(self, op: ast.operator, left: CExpr, right: CExpr, node: ast.AST) -> CExpr:
+    def binop(self, op: str, left: CExpr, right: CExpr, node: nodes.Expr | nodes.Stmt) -> CExpr:
         pure = left.pure and right.pure
-        if isinstance(op, ast.Div):  # Python's true division: always double
+        if op == "/":  # Python's true division: always double
             lcode = left.code if left.type == "float" else f"(double){left.code}"
             return CExpr(f"({lcode} / {right.code})", "float", pure=pure)
         rtype = arith(left.type, right.type)
-        if isinstance(op, (ast.FloorDiv, ast.Mod)):
-            helper = ("hc_floordiv_" if isinstance(op, ast.FloorDiv) else "hc_mod_") + (
-                "d" if rtype == "float" else "i"
-            )
+        if op in ("//", "%"):
+            helper = ("hc_floordiv_" if op == "//" else "hc_mod_") + ("d" if rtype == "float" else "i")
             return CExpr(f"{helper}({left.code}, {right.code})", rtype, pure=pure)
-        symbol = _ARITH.get(type(op))
-        if symbol is None:
-            raise self.fail(node, f"operator {type(op).__name__} cannot be translated to C")
+        if op not in _ARITH:
+            raise self.fail(node, f"operator {op} cannot be translated to C")
         lcode = left.code
         if (
             rtype == "int"
@@ -319,9 +311,9 @@ class Translator:
             and not (right.wide and right.type == "int")
         ):
             lcode = f"(int64_t){lcode}"  # 64-bit arithmetic like Python's unbounded ints
-        return CExpr(f"({lcode} {symbol} {right.code})", rtype, pure=pure)
+        return CExpr(f"({lcode} {op} {right.code})", rtype, pure=pure)
 
-    def _BoolOp(self, node: ast.BoolOp) -> CExpr:  # noqa: N802
+    def boolop(self, node: nodes.BoolOp) -> CExpr:
         parts = [self.expr(v) for v in node.values]
         if all(p.type == "bool" for p in parts):
             return self.truth(node)
@@ -336,13 +328,13 @@ class Translator:
         for part in reversed(parts[:-1]):  # a and b -> b if a else a; a or b -> a if a else b
             code = (
                 f"({part.code} ? {code} : {part.code})"
-                if isinstance(node.op, ast.And)
+                if node.op == "and"
                 else f"({part.code} ? {part.code} : {code})"
             )
         return CExpr(code, rtype, pure=all(p.pure for p in parts))
 
-    def _Compare(self, node: ast.Compare) -> CExpr:  # noqa: N802
-        operands = [self.expr(node.left)] + [self.expr(c) for c in node.comparators]
+    def compare(self, node: nodes.Compare) -> CExpr:
+        operands = [self.expr(o) for o in node.operands]
         if len(operands) > 2 and not all(o.pure for o in operands[1:-1]):
             raise self.fail(
                 node,
@@ -351,37 +343,20 @@ class Translator:
             )
         parts = []
         for op, a, b in zip(node.ops, operands, operands[1:], strict=False):
-            symbol = _CMP.get(type(op))
-            if symbol is None:
-                raise self.fail(node, f"comparison {type(op).__name__} cannot be translated to C")
-            parts.append(f"({a.code} {symbol} {b.code})")
+            if op not in _CMP:
+                raise self.fail(node, f"comparison {op} cannot be translated to C")
+            parts.append(f"({a.code} {op} {b.code})")
         code = parts[0] if len(parts) == 1 else "(" + " && ".join(parts) + ")"
         return CExpr(code, "bool", pure=all(o.pure for o in operands))
 
-    def _IfExp(self, node: ast.IfExp) -> CExpr:  # noqa: N802
-        test, body, orelse = self.truth(node.test), self.expr(node.body), self.expr(node.orelse)
-        return CExpr(
-            f"({test.code} ? {body.code} : {orelse.code})",
-            join(body.type, orelse.type),
-            body.wide and orelse.wide,
-            test.pure and body.pure and orelse.pure,
-        )
-
-    def _Call(self, node: ast.Call) -> CExpr:  # noqa: N802
-        func = node.func
-        if node.keywords:
-            raise self.fail(node, "keyword arguments cannot be translated to C")
-        if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name) and func.value.id == "math":
-            return self.math_call(func.attr, node)
-        if not isinstance(func, ast.Name):
-            raise self.fail(node, "only named functions can be called")
-        name = func.id
+    def call(self, node: nodes.Call) -> CExpr:  # noqa: C901 - one case per function
+        name = node.func
+        if name.startswith("math."):
+            return self.math_call(name.removeprefix("math."), node)
         if name == "active":
-            arg = node.args[0] if len(node.args) == 1 else None
-            named = isinstance(arg, ast.Constant) and isinstance(arg.value, str)
-            if not (named and arg.value in self.scope.states):  # type: ignore[union-attr]
+            if node.text is None or node.text not in self.scope.states:
                 raise self.fail(node, "active() needs one state name of the chart")
-            return CExpr(f"c->active[{self.scope.states[arg.value]}]", "bool", wide=False)  # type: ignore[union-attr]
+            return CExpr(f"c->active[{self.scope.states[node.text]}]", "bool", wide=False)
         if name in ("after", "idle"):
             if self.role != "guard" or self.source_state is None or len(node.args) != 1:
                 raise self.fail(node, f"{name}(seconds) is only available in transition guards")
@@ -415,7 +390,7 @@ class Translator:
             return CExpr(f"{prefix}({joined})", rtype, wide=rtype != "int", pure=pure and nav_pure)
         raise self.fail(node, f"call of {name}() cannot be translated to C")
 
-    def math_call(self, fn: str, node: ast.Call) -> CExpr:
+    def math_call(self, fn: str, node: nodes.Call) -> CExpr:
         args = [self.expr(a) for a in node.args]
         pure = all(a.pure for a in args)
         joined = ", ".join(a.code for a in args)

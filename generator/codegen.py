@@ -25,13 +25,13 @@ the step's outbox / the bound callback (sismic's ``bind()``).
 
 from __future__ import annotations
 
-import ast
 import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import statecharts.code as nodes
 from generator.c_expressions import C_TYPES, CType, NameScope, Translator, float_literal
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
 from generator.c_names import c_string, comment, identifier
@@ -203,9 +203,12 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
                 entry=_code(
                     translator(f"state {n}", "on entry", s.file, s.code_lines.get("entry", s.line)),
                     s.on_entry,
+                    model.tree("state", n, "entry"),
                 ),
                 exit=_code(
-                    translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)), s.on_exit
+                    translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)),
+                    s.on_exit,
+                    model.tree("state", n, "exit"),
                 ),
             )
         )
@@ -382,8 +385,9 @@ def _navigation(model: ChartModel, macros: Mapping[str, str]) -> dict[str, Any] 
     return dict(cells=cells, calls=calls, setup=setup)
 
 
-def _code(translator: Translator, code: str | None) -> list[str]:
-    return translator.statements(code) if code else []
+def _code(translator: Translator, code: str | None, tree: nodes.Code | None) -> list[str]:
+    """C lines of a piece of code, from its checked tree (``[]`` when the chart has no such code)."""
+    return translator.statements(tree) if code else []
 
 
 def _transition(
@@ -410,10 +414,18 @@ def _transition(
         target=enum[t.target] if t.target else "-1",
         event=event_ids[t.event] if t.event else "HC_NO_EVENT",
         priority=t.priority,
-        guard=_condition(translator(what, "guard", t.file, guard_line, t.source, t.event).guard(t.guard))
+        guard=_condition(
+            translator(what, "guard", t.file, guard_line, t.source, t.event).guard(
+                model.tree("transition", t.index, "guard")
+            )
+        )
         if t.guard
         else None,
-        action=_code(translator(what, "action", t.file, action_line, t.source, t.event), t.action),
+        action=_code(
+            translator(what, "action", t.file, action_line, t.source, t.event),
+            t.action,
+            model.tree("transition", t.index, "action"),
+        ),
         exits=exits,
         enters=enters,
     )
@@ -456,13 +468,12 @@ def _condition(code: str) -> str:
 
 def _sends(model: ChartModel) -> bool:
     """Whether any code of the chart calls ``send()`` (else the core has no hc_send: -Werror)."""
-    for _element, _role, code, _line, _file in model.iter_code():
-        if "send" in code and any(
-            isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id == "send"
-            for n in ast.walk(ast.parse(code.strip()))
-        ):
-            return True
-    return False
+    return any(
+        isinstance(node, nodes.Call) and node.func == "send"
+        for key in model.code_keys()
+        if (tree := model.code.get(key)) is not None
+        for node in nodes.walk(tree)
+    )
 
 
 def _event_parameters(model: ChartModel, scope: NameScope) -> tuple[list[EventParameter], NameScope]:
