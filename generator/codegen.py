@@ -1,8 +1,9 @@
 """Chart model → the context of the C core templates (``generator/templates/*.j2``).
 
-Every ordering the C engine relies on is taken from sismic 1.6.14 itself (the statechart sismic builds
-from the same model, :func:`statecharts.to_sismic.to_sismic`), so the generated code evaluates, exits
-and enters in exactly sismic's order (``sismic/interpreter/default.py``):
+Every ordering the C engine relies on is sismic 1.6.14's, computed from the model by
+:mod:`statecharts.semantics` (pinned to sismic's own functions by ``tests/test_semantics_orders.py``),
+so the generated code evaluates, exits and enters in exactly sismic's order
+(``sismic/interpreter/default.py``):
 
 - transition selection: eventless first, then the event's transitions; source states by depth
   (deepest first), then by name; per source, priority classes from high to low, guards in document
@@ -17,27 +18,28 @@ and enters in exactly sismic's order (``sismic/interpreter/default.py``):
 when that field is non-zero in a tick: it is queued (input-record order) before the tick's macro step,
 as sismic's ``queue(name)`` before ``execute_once()``; :func:`tick_events` gives the same list for a
 Python driver. Any event can also be queued by the host with its typed parameters
-(``hc_queue_<event>(c, ...)``, sismic's ``queue(name, **parameters)``; types from
-:mod:`generator.c_events`). ``send()`` events go to the internal queue, which is served first, and to
+(``hc_queue_<event>(c, ...)``, sismic's ``queue(name, **parameters)``; types inferred by
+:mod:`statecharts.expressions`). ``send()`` events go to the internal queue, which is served first, and to
 the step's outbox / the bound callback (sismic's ``bind()``).
 """
 
 from __future__ import annotations
 
-import ast
 import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from generator.c_events import EventParameter, event_parameters
-from generator.c_expressions import C_TYPES, CType, NameScope, Translator, float_literal
+import statecharts.code as nodes
+from generator.c_expressions import C_TYPES, CType, NameScope, Translator, c_int64, float_literal
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
 from generator.c_names import c_string, comment, identifier
 from hillclimb.errors import GenerationError
+from statecharts import semantics
+from statecharts.analysis.translatable import translation_findings
 from statecharts.interface import INPUTS, OUTPUTS
-from statecharts.model import ChartModel, StateModel, TransitionModel
+from statecharts.model import ChartModel, EventParameter, StateModel, TransitionModel
 from statecharts.to_sismic import to_sismic
 
 #: sismic evaluates after()/idle() on this clock: time = tick index × control period (SPEC §4: 15 ms).
@@ -98,7 +100,7 @@ def _value_literal(value: object, ctype: CType, *, name: str, model: ChartModel)
     if ctype == "bool":
         return "1" if value else "0"
     if ctype == "int":
-        return f"INT64_C({value})" if int(value) >= 0 else f"(-INT64_C({-int(value)}))"  # type: ignore[call-overload]
+        return c_int64(int(value))  # type: ignore[call-overload]
     if isinstance(value, float) and math.isnan(value):
         raise GenerationError(f"declaration {name}: NaN has no C literal", file=model.source, field=name)
     return float_literal(float(value))  # type: ignore[arg-type]
@@ -120,15 +122,19 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
     """
     if not control_period > 0:
         raise GenerationError(f"control period must be > 0 s, got {control_period}", field="control_period")
-    sc = to_sismic(model)
+    to_sismic(model)  # sismic validates the chart (initials, memories) as it will run it
     names = list(model.states)
     ids = {n: i for i, n in enumerate(names)}
     taken: set[str] = set()
     enum = {n: identifier(n, taken, prefix="HC_S_") for n in names}
-    depth = {n: sc.depth_for(n) for n in names}
-    # a history state without 'memory:' entered before its parent was ever exited: sismic 1.6.14 raises
-    # (its memory is [None]); the C core then sets HC_CORE_NO_MEMORY and takes no step, like the other
-    # places where sismic raises. Every other case is sismic's behaviour.
+    depth = {n: semantics.depth(model, n) for n in names}
+    for finding in translation_findings(model):  # the rules `hillclimb check` reports (issue 10 item 1)
+        if finding.severity == "error":
+            message = f"{finding.element}: {finding.message}"
+            raise GenerationError(message, file=finding.file, line=finding.line)
+    # a history state without 'memory:' that the model check cannot prove is entered only after its
+    # parent was exited: where sismic 1.6.14 raises (its memory is [None]), the C core sets
+    # HC_CORE_NO_MEMORY and takes no step, like the other places where sismic raises.
     leaves = _max_leaves(model, model.root)
     if leaves > HC_MAX_ACTIVE:
         raise GenerationError(
@@ -197,13 +203,16 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
                 entry=_code(
                     translator(f"state {n}", "on entry", s.file, s.code_lines.get("entry", s.line)),
                     s.on_entry,
+                    model.tree("state", n, "entry"),
                 ),
                 exit=_code(
-                    translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)), s.on_exit
+                    translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)),
+                    s.on_exit,
+                    model.tree("state", n, "exit"),
                 ),
             )
         )
-    transitions = [_transition(model, sc, t, enum, event_ids, translator) for t in model.transitions]
+    transitions = [_transition(model, t, enum, event_ids, translator) for t in model.transitions]
     by_source: dict[str, list[dict[str, Any]]] = {}
     for t, ctx in zip(model.transitions, transitions, strict=True):
         by_source.setdefault(t.source, []).append(ctx)
@@ -378,13 +387,13 @@ def _navigation(model: ChartModel, macros: Mapping[str, str]) -> dict[str, Any] 
     return dict(cells=cells, calls=calls, setup=setup)
 
 
-def _code(translator: Translator, code: str | None) -> list[str]:
-    return translator.statements(code) if code else []
+def _code(translator: Translator, code: str | None, tree: nodes.Code | None) -> list[str]:
+    """C lines of a piece of code, from its checked tree (``[]`` when the chart has no such code)."""
+    return translator.statements(tree) if code else []
 
 
 def _transition(
     model: ChartModel,
-    sc: Any,
     t: TransitionModel,
     enum: Mapping[str, str],
     event_ids: Mapping[str, str],
@@ -392,20 +401,9 @@ def _transition(
 ) -> dict[str, Any]:
     exits: list[str] = []
     enters: list[str] = []
-    if t.target is not None:  # sismic's _create_steps, with sismic's own tree functions
-        lca = sc.least_common_ancestor(t.source, t.target)
-        last = t.source
-        for state in sc.ancestors_for(t.source):
-            if state == lca:
-                break
-            last = state
-        exits = [enum[d] for d in sc.descendants_for(last)[::-1]] + [enum[last]]
-        entered = [t.target]
-        for state in sc.ancestors_for(t.target):
-            if state == lca:
-                break
-            entered.insert(0, state)
-        enters = [enum[e] for e in entered]
+    if t.target is not None:  # sismic's _create_steps (statecharts/semantics.py, pinned to sismic)
+        exits = [enum[d] for d in semantics.exited_by(model, t)]
+        enters = [enum[e] for e in semantics.entered_by(model, t)]
     what = t.describe()
     guard_line = t.code_lines.get("guard", t.line)
     action_line = t.code_lines.get("action", t.line)
@@ -418,10 +416,18 @@ def _transition(
         target=enum[t.target] if t.target else "-1",
         event=event_ids[t.event] if t.event else "HC_NO_EVENT",
         priority=t.priority,
-        guard=_condition(translator(what, "guard", t.file, guard_line, t.source, t.event).guard(t.guard))
+        guard=_condition(
+            translator(what, "guard", t.file, guard_line, t.source, t.event).guard(
+                model.tree("transition", t.index, "guard")
+            )
+        )
         if t.guard
         else None,
-        action=_code(translator(what, "action", t.file, action_line, t.source, t.event), t.action),
+        action=_code(
+            translator(what, "action", t.file, action_line, t.source, t.event),
+            t.action,
+            model.tree("transition", t.index, "action"),
+        ),
         exits=exits,
         enters=enters,
     )
@@ -467,40 +473,19 @@ def _condition(code: str) -> str:
 
 def _sends(model: ChartModel) -> bool:
     """Whether any code of the chart calls ``send()`` (else the core has no hc_send: -Werror)."""
-    for _element, _role, code, _line, _file in model.iter_code():
-        if "send" in code and any(
-            isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id == "send"
-            for n in ast.walk(ast.parse(code.strip()))
-        ):
-            return True
-    return False
+    return any(
+        isinstance(node, nodes.Call) and node.func == "send"
+        for key in model.code_keys()
+        if (tree := model.code.get(key)) is not None
+        for node in nodes.walk(tree)
+    )
 
 
 def _event_parameters(model: ChartModel, scope: NameScope) -> tuple[list[EventParameter], NameScope]:
-    """The typed event parameters (:mod:`generator.c_events`) and the scope that can read them."""
-
-    def name_type(name: str) -> CType | None:
-        entry = scope.names.get(name)
-        return entry[1] if entry is not None and entry[2] else None
-
-    def expr_type(node: ast.expr, trigger: str | None, known: dict[tuple[str, str], CType]) -> CType | None:
-        partial = NameScope(
-            names=scope.names,
-            states=scope.states,
-            events=scope.events,
-            navigation=scope.navigation,
-            event_params={k: ("x", t) for k, t in known.items()},
-        )
-        try:
-            return (
-                Translator(partial, element="", role="action", file=model.source, line=1, trigger=trigger)
-                .expr(node)
-                .type
-            )
-        except GenerationError:
-            return None
-
-    params = event_parameters(model, name_type=name_type, expr_type=expr_type)
+    """The typed event parameters (inferred by the code checks, :attr:`ChartModel.event_parameters`;
+    an untypable or conflicting one is a ``check`` error that :func:`build_context` has refused) and the
+    scope that can read them."""
+    params = list(model.event_parameters)
     taken: dict[str, set[str]] = {}
     members: dict[str, str] = {}
     event_taken: set[str] = set()

@@ -6,7 +6,8 @@ of steps; one step is
 1. ``wait`` control periods pass without a macro step (sismic: the clock moves; C:
    ``hc_advance_clock``), so ``after()``/``idle()`` fire at the times they would on a real host;
 2. optionally one external event with random parameters of its inferred types
-   (:mod:`generator.c_events`) is queued: sismic ``queue(name, **parameters)``, C ``hc_queue_values``;
+   (:attr:`~statecharts.model.ChartModel.event_parameters`) is
+   queued: sismic ``queue(name, **parameters)``, C ``hc_queue_values``;
 3. the inputs the chart reads (interface inputs, :mod:`statecharts.interface`) get random values of
    their types;
 4. one macro step: sismic ``execute_once()`` at ``tick × period``, C ``hc_step``.

@@ -1,24 +1,25 @@
 """Typed preamble declarations (chart convention 2) and ``--param`` overrides.
 
-The preamble holds only annotated assignments of literals, ``NAME: type = literal``, ``type`` one of
-``int``, ``float``, ``bool``, or sismic's plain ``name = literal``, whose type is the literal's
-(``x = 0`` is an int, ``limit = 2.5`` a float, ``flag = False`` a bool). UPPER_CASE names are
-parameters, lower_case names variables. A trailing comment documents unit/source and may give a
-closed range ``[lo, hi]`` used by the checker and the C generator, e.g.
-``DRIVE_SPEED: int = 40  # mm/s [1, 500] (thesis 4.3)``.
+The preamble holds only assignments of literals: ``NAME: type = literal``, ``type`` one of ``int``,
+``float``, ``bool``, or plain sismic ``name = literal`` whose type is the literal's (``x = 0`` is an
+``int``, ``limit = 2.5`` a ``float``, ``flag = False`` a ``bool``; issue 10 item 1). UPPER_CASE
+names are parameters, lower_case names variables. A trailing
+comment documents unit/source and may give a closed range ``[lo, hi]`` used by the checker and the
+C generator, e.g. ``DRIVE_SPEED: int = 40  # mm/s [1, 500] (thesis 4.3)``.
 """
 
 from __future__ import annotations
 
 import ast
 import io
+import math
 import re
 import tokenize
 from collections.abc import Mapping
 from dataclasses import replace
 
 from hillclimb.errors import ChartError, ParameterError
-from statecharts.model import ChartType, Declaration, Value
+from statecharts.model import ChartType, Declaration, Finding, Value
 
 _TYPES: dict[str, type] = {"int": int, "float": float, "bool": bool}
 _RANGE = re.compile(r"\[\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*\]")
@@ -46,6 +47,10 @@ def _literal(node: ast.expr) -> object:
     if isinstance(node, ast.Constant) and isinstance(node.value, (int, float, bool)):
         return node.value
     raise ValueError
+
+
+#: the C type of an ``int`` (generator/c_expressions.py): every int value a chart holds must fit it
+INT64_RANGE = (-(2**63), 2**63 - 1)
 
 
 def _coerce(value: object, ctype: str) -> Value | None:
@@ -96,13 +101,14 @@ def _untyped(node: ast.stmt) -> ast.AnnAssign | None:
 
 
 def parse_preamble(
-    text: str | None, *, file: str, line: int, lenient: bool = False
+    text: str | None, *, file: str, line: int, findings: list[Finding] | None = None
 ) -> dict[str, Declaration]:
     """Parse a preamble into declarations, in order.
 
-    Untyped ``name = literal`` assignments count as declarations of the literal's type. With
-    ``lenient`` (``hillclimb check``/``render`` on any sismic chart) other statements are skipped (names
-    they define are then reported as undeclared by the code checks).
+    Untyped ``name = literal`` assignments are declarations of the literal's type. Any other statement
+    is refused; with ``findings`` (``hillclimb check``/``render`` on any sismic chart) it is appended
+    there as an error instead of raised, and skipped (names it defines are then reported as undeclared
+    by the code checks).
 
     :param text: the preamble code (``None`` or empty: no declarations).
     :param file: the YAML file, for messages and :attr:`Declaration.file`.
@@ -122,21 +128,18 @@ def parse_preamble(
     for node in tree.body:
         at = line + node.lineno - 1
         if not isinstance(node, ast.AnnAssign):
-            # plain sismic 'name = literal': the literal's type is the declaration's (issue 10)
-            converted = _untyped(node)
-            if converted is None and lenient:
-                continue
-            node = converted or node
+            node = _untyped(node) or node
         if not (
             isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name) and node.value is not None
         ):
-            raise ChartError(
-                "preamble: only declarations 'NAME: int|float|bool = literal' are allowed, found "
-                f"{ast.unparse(node).splitlines()[0]!r} (or sismic's 'name = literal'; C has no lists, "
-                "strings or objects)",
-                file=file,
-                line=at,
+            message = (
+                "only declarations 'NAME: int|float|bool = literal' or 'name = literal' are allowed, "
+                f"found {ast.unparse(node).splitlines()[0]!r} (C has no lists, strings or objects)"
             )
+            if findings is None:
+                raise ChartError(f"preamble: {message}", file=file, line=at)
+            findings.append(Finding("preamble", "error", "preamble", file, at, message))
+            continue
         name = node.target.id
         where = f"preamble: declaration of {name}"
         if not (isinstance(node.annotation, ast.Name) and node.annotation.id in _TYPES):
@@ -155,6 +158,9 @@ def parse_preamble(
         value = _coerce(raw, ctype)
         if value is None:
             raise ChartError(f"{where}: {raw!r} is not a {ctype}", file=file, line=at)
+        if ctype == "int" and not INT64_RANGE[0] <= value <= INT64_RANGE[1]:  # type: ignore[operator]
+            raise ChartError(f"{where}: {raw} does not fit in a 64-bit int (the C type int64_t)",
+                             file=file, line=at)
         if name in decls:
             raise ChartError(
                 f"{where}: {name} is declared twice (first at line {decls[name].line})", file=file, line=at
@@ -206,8 +212,14 @@ def _parse_value(text: str, ctype: str) -> Value:
             return False
         raise ValueError
     if ctype == "int":
-        return int(text)
-    return float(text)
+        number = int(text)
+        if not INT64_RANGE[0] <= number <= INT64_RANGE[1]:  # the C type is int64_t
+            raise ValueError
+        return number
+    value = float(text)
+    if math.isnan(value):  # no C literal, and every comparison with it is false
+        raise ValueError
+    return value
 
 
 def apply_params(decls: dict[str, Declaration], params: Mapping[str, str], *, file: str) -> None:

@@ -14,6 +14,7 @@ from generator.codegen import tick_events
 from generator.generate import generate, render_core
 from hillclimb.errors import GenerationError
 from sim.interface import empty_inputs
+from statecharts.analysis import check_model
 from statecharts.loader import load_chart
 
 
@@ -122,12 +123,17 @@ def test_float_output_in_entry_is_rejected(tmp_path: Path) -> None:
         generate(path, tmp_path / "out")
 
 
-def test_history_without_memory_reports_where_sismic_raises(tmp_path: Path) -> None:
-    """sismic 1.6.14 raises when a history state without memory is entered before its parent was exited;
-    the C core sets HC_CORE_NO_MEMORY there (differential check in tests/test_sismic_charts.py)."""
+def test_history_without_memory_entered_first_warns_and_reports_where_sismic_raises(tmp_path: Path) -> None:
+    """B -> H enters the history before A was ever exited: sismic 1.6.14 has no memory to restore and
+    raises; check warns, and the C core sets HC_CORE_NO_MEMORY there (differential check in
+    tests/test_sismic_charts.py)."""
     path = _chart(
         tmp_path,
         """\
+        - name: B
+          transitions:
+            - target: H
+              guard: bumpLeft
         - name: A
           initial: a
           states:
@@ -135,9 +141,37 @@ def test_history_without_memory_reports_where_sismic_raises(tmp_path: Path) -> N
               type: shallow history
             - name: a
         """,
-    )
-    core = render_core(load_chart(path))["hc_statechart.c"]
+    ).read_text()
+    chart = tmp_path / "first.yaml"
+    chart.write_text(path.replace("initial: A", "initial: B", 1))
+    (warning,) = [f for f in check_model(load_chart(chart)) if "can be entered before A" in f.message]
+    assert warning.severity == "warning"
+    core = render_core(load_chart(chart))["hc_statechart.c"]
     assert "c->error = (uint8_t)(c->error | HC_CORE_NO_MEMORY);" in core
+
+
+def test_history_without_memory_entered_only_after_exit_is_generated(tmp_path: Path) -> None:
+    # every way into H leaves A first (a -> B exits A), so sismic always has a memory: accepted
+    path = _chart(
+        tmp_path,
+        """\
+        - name: A
+          initial: a
+          states:
+            - name: H
+              type: deep history
+            - name: a
+              transitions:
+                - target: B
+                  guard: bumpLeft
+        - name: B
+          transitions:
+            - target: H
+              guard: bumpRight
+        """,
+    )
+    assert any(p.name == "hc_statechart.c" for p in generate(path, tmp_path / "out"))
+    assert not [f for f in check_model(load_chart(path)) if "can be entered before" in f.message]
 
 
 def test_more_parallel_leaves_than_the_outputs_hold_is_rejected(tmp_path: Path) -> None:

@@ -131,7 +131,6 @@ def test_a_chart_at_the_limits_is_accepted(tmp_path: Path, capsys: pytest.Captur
     capsys.readouterr()
 
 
-@pytest.mark.xfail(strict=True, reason="needs core branch (issue 12 items 1/5)")
 def test_a_contract_outside_the_subset_is_refused_and_never_run(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -141,3 +140,26 @@ def test_a_contract_outside_the_subset_is_refused_and_never_run(
     assert not (tmp_path / CANARY).exists(), "run --contracts executed the chart's contract"
     assert code == 2 and main(["check", str(chart)]) != 0
     capsys.readouterr()
+
+
+def test_int64_bounds_of_declarations(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A mutant found it: ``y = 9223372036854775808`` passed check and the C refused the constant. One past
+    int64_t is refused by check; INT64_MIN itself is accepted and compiles strictly (it has no literal of
+    its own in C)."""
+    from generator.build import build
+    from generator.generate import generate
+
+    too_big = tmp_path / "too_big.yaml"
+    too_big.write_text("statechart:\n  name: t\n  preamble: |\n    y = 9223372036854775808\n"
+                       "  root state:\n    name: Root\n    initial: A\n    states:\n      - name: A\n")
+    assert main(["check", str(too_big)]) != 0
+    assert "does not fit in a 64-bit int" in capsys.readouterr().err
+    smallest = tmp_path / "smallest.yaml"
+    smallest.write_text("statechart:\n  name: t\n  preamble: |\n    y = -9223372036854775808\n"
+                        "  root state:\n    name: Root\n    initial: A\n    states:\n      - name: A\n"
+                        "        transitions:\n          - target: A\n"
+                        "            guard: y < -9223372036854775807\n")
+    assert main(["check", str(smallest)]) == 0
+    out = tmp_path / "c"
+    generate(smallest, out)
+    assert build(out, cc="gcc").is_file()

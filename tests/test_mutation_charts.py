@@ -254,7 +254,6 @@ def test_mutants_never_traceback_hang_or_execute(chunk: int, tmp_path: Path,
     assert not findings.hangs, "\n".join(findings.hangs)
 
 
-@pytest.mark.xfail(strict=True, reason="needs core branch (issue 12 items 1/5)")
 def test_check_ok_implies_generate_and_strict_compile(tmp_path: Path,
                                                      capsys: pytest.CaptureFixture[str]) -> None:
     """Issue 12 item 5 (the ``core`` engineer's fix): ``check`` exit 0 ⇒ ``generate`` succeeds, and every

@@ -15,6 +15,7 @@ from collections.abc import Iterable
 
 import networkx as nx
 
+import statecharts.code as nodes
 from statecharts.model import ChartModel, Finding
 
 
@@ -42,20 +43,27 @@ def state_graph(model: ChartModel) -> nx.DiGraph:
 
 
 def structure_findings(model: ChartModel) -> list[Finding]:
-    """Bad initials and history memories, unreachable states, trap states, unused history states."""
+    """Bad initials and history memories (errors: sismic refuses the chart), compound states entered
+    with no initial, unreachable states, trap states, unused history states (warnings: sismic and the
+    C run such charts)."""
     findings: list[Finding] = []
+    g = state_graph(model)
+    reached = nx.descendants(g, ("in", model.root)) | {("in", model.root)}
     for s in model.states.values():
         if s.kind == "compound" and s.initial is None:
-            findings.append(
-                Finding(
-                    "initial",
-                    "error",
-                    f"state {s.name}",
-                    s.file,
-                    s.line,
-                    f"compound state has no 'initial' (children: {', '.join(s.children)})",
+            if ("in", s.name) in reached:
+                # sismic's stabilisation enters nothing then: the compound stays a leaf of the configuration
+                findings.append(
+                    Finding(
+                        "initial",
+                        "warning",
+                        f"state {s.name}",
+                        s.file,
+                        s.line,
+                        "compound state has no 'initial' but can be entered as a whole; sismic then "
+                        f"stays in it with none of its children ({', '.join(s.children)}) active",
+                    )
                 )
-            )
         elif s.kind == "compound" and s.initial not in s.children:
             findings.append(
                 Finding(
@@ -80,14 +88,12 @@ def structure_findings(model: ChartModel) -> list[Finding]:
                         f"memory {s.memory!r} is not a state of {s.parent}",
                     )
                 )
-    g = state_graph(model)
-    reached = nx.descendants(g, ("in", model.root)) | {("in", model.root)}
     for s in model.states.values():
         if ("at", s.name) not in reached and not s.is_history:
             findings.append(
                 Finding(
                     "unreachable",
-                    "error",
+                    "warning",
                     f"state {s.name}",
                     s.file,
                     s.line,
@@ -95,31 +101,34 @@ def structure_findings(model: ChartModel) -> list[Finding]:
                 )
             )
     finals = {("at", s.name) for s in model.states.values() if s.kind == "final"}
-    for s in model.states.values():
-        if s.kind != "basic" or ("at", s.name) not in reached:
-            continue
-        if not finals:
-            findings.append(
-                Finding(
-                    "trap",
-                    "warning",
-                    f"state {s.name}",
-                    s.file,
-                    s.line,
-                    "no final state can be reached (the chart has no final state)",
-                )
+    if not finals:
+        # a reactive chart (no final state) runs forever by design: one note for the chart, not per state
+        root = model.states[model.root]
+        findings.append(
+            Finding(
+                "trap",
+                "warning",
+                f"state {root.name}",
+                root.file,
+                root.line,
+                "no final state can be reached (the chart has no final state: it is reactive)",
             )
-        elif not finals & nx.descendants(g, ("at", s.name)):
-            findings.append(
-                Finding(
-                    "trap",
-                    "error",
-                    f"state {s.name}",
-                    s.file,
-                    s.line,
-                    "trap state: no final state can be reached from it",
+        )
+    else:
+        for s in model.states.values():
+            if s.kind != "basic" or ("at", s.name) not in reached:
+                continue
+            if not finals & nx.descendants(g, ("at", s.name)):
+                findings.append(
+                    Finding(
+                        "trap",
+                        "warning",
+                        f"state {s.name}",
+                        s.file,
+                        s.line,
+                        "trap state: no final state can be reached from it",
+                    )
                 )
-            )
     targets = {t.target for t in model.transitions}
     for s in model.states.values():
         if s.is_history and s.name not in targets:
@@ -136,29 +145,38 @@ def structure_findings(model: ChartModel) -> list[Finding]:
     return findings
 
 
-def _names(code: str) -> set[str]:
-    return {n.id for n in ast.walk(_tree(code, "guard")) if isinstance(n, ast.Name)}
+def _rejected_names(code: str, role: str) -> set[str]:
+    """Names in code the checker rejected (no tree): an error is reported for it already; its names
+    still count as used, so no misleading 'unused' warning follows."""
+    try:
+        parsed = ast.parse(code.strip(), mode="exec" if role in ("action", "entry", "exit") else "eval")
+    except SyntaxError:
+        return set()
+    return {n.id for n in ast.walk(parsed) if isinstance(n, ast.Name)}
 
 
 def usage_findings(model: ChartModel, *, bound: Iterable[str] = ()) -> list[Finding]:
     """Declared names that no code reads or assigns (warnings); assigned-but-never-read variables.
 
+    Reads the typed trees of the chart's code (:attr:`ChartModel.code`), contracts included.
+
     :param bound: parameters used implicitly (bound into the navigation functions).
     """
     read: set[str] = set()
     assigned: set[str] = set()
-    for _element, role, code, _line, _file in model.iter_code():
-        for node in ast.walk(_tree(code, role)):
-            if isinstance(node, ast.Name):
-                (assigned if isinstance(node.ctx, ast.Store) else read).add(node.id)
-            elif isinstance(node, ast.AugAssign) and isinstance(node.target, ast.Name):
-                read.add(node.target.id)
-    for s in model.states.values():
-        for condition in (*s.contracts.preconditions, *s.contracts.postconditions, *s.contracts.invariants):
-            read |= _names(condition.code)
-    for t in model.transitions:
-        for condition in (*t.contracts.preconditions, *t.contracts.postconditions, *t.contracts.invariants):
-            read |= _names(condition.code)
+    for tree in model.code.values():
+        for node in nodes.walk(tree):
+            if isinstance(node, (nodes.Name, nodes.Old)):
+                read.add(node.id)
+            elif isinstance(node, nodes.Assign):
+                assigned.add(node.target)
+                if node.op is not None:
+                    read.add(node.target)
+    pieces = zip(model.code_keys(), model.iter_code(), strict=True)
+    contracts = zip(model.contract_keys(), model.iter_contracts(), strict=True)
+    for key, (_element, role, code, _line, _file) in (*pieces, *contracts):
+        if key not in model.code:
+            read |= _rejected_names(code, role)
     bound = set(bound) if model.navigation_used else set()
     findings = []
     for d in model.declarations.values():
@@ -187,10 +205,3 @@ def usage_findings(model: ChartModel, *, bound: Iterable[str] = ()) -> list[Find
                 )
             )
     return findings
-
-
-def _tree(code: str, role: str) -> ast.AST:
-    try:
-        return ast.parse(code.strip(), mode="eval" if role == "guard" else "exec")
-    except SyntaxError:
-        return ast.Module(body=[], type_ignores=[])
