@@ -1,0 +1,567 @@
+# A second complete controller (issue 11): the lab template's play/pause (as controller.yaml) around an
+# improved search and an improved climb. It keeps the thesis's machines where they work (the grid, the
+# least-visited heading choice of 3.2.2, Bump Backup/Bump Turn, the avoid manoeuvres of 3.3.2) and changes
+# them where the traces of docs/improved.md show them fail. Every change has a switch or a parameter whose
+# thesis value turns it off, so each is measured with and without it (README "A better controller"):
+#   SEARCH_SPEED / TURN_SPEED  search faster (thesis 40/50 mm/s): the thesis wandered for tens of minutes.
+#   HILL_TICKS     a hill is a tilt that lasts HILL_TICKS samples with no bumper (thesis: 1 sample, so a
+#                  collision's deceleration read as a hill, 4.3); checked in Drive too, not only in Test
+#                  for Hill (a ramp met at an angle the wall sensor does not see).
+#   AIM            the uphill direction from the accelerometer: on a plane the gravity projection
+#                  (accelX, accelY) points up the fall line, so up = heading + atan2(accelY, accelX)
+#                  (SPEC §3; thesis 3.3.1 searched for the largest accelX by turning). AIM=false keeps
+#                  the heading the robot arrived with (the thesis sweep's typical outcome, issue 9 item 1).
+#   REALIGN        re-aim while driving up and down whenever the smoothed fall-line error exceeds
+#                  ALIGN_TOL (the thesis drove blind after one Turn Up: zig-zags along side edges).
+#   SIDE_STEP      a side cliff on the ramp is a side edge: a small step away (EDGE_TURN, EDGE_DRIVE),
+#                  not the 60 deg / 200 mm obstacle manoeuvre that drove off the other side (thesis 4.1).
+#   AVOID_CLIFFS   the avoid drive watches the cliff sensors (thesis: only the drive states did) and an
+#                  edge met while avoiding sends later avoidances the other way.
+# Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
+# since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
+statechart:
+  name: Improved hill climbing controller
+  description: >
+    Play/pause with deep history around a faster grid search with a time-course hill test, then a climb
+    that aims up the fall line from the accelerometer, keeps aligned, steps away from side edges and
+    comes back down along the fall line.
+  preamble: |
+    SEARCH_SPEED: int = 350  # mm/s, forward speed of the search's Drive [1, 500] (thesis 3.2.4: DRIVE_SPEED 40)
+    CLIMB_SPEED: int = 100  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40)
+    TURN_SPEED: int = 150  # mm/s per wheel, turning in place [1, 500] (thesis charts: 50)
+    N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
+    CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
+    SEARCH_DISTANCE: int = 5000  # mm, reach of one ray [0, 100000] (thesis 3.2.2)
+    GRID_CELLS: int = 161  # cells per side [3, 2001] (thesis 3.2.1)
+    OBSTACLE_DISTANCE: int = 200  # mm from the robot centre to a detected obstacle [0, 4000] (thesis 3.2.1)
+    WALL_SENSOR_ANGLE: int = -40  # deg, where the wall sensor sees a wall, relative to the heading [-180, 180] (SPEC §3)
+    HILL_THRESHOLD: float = 0.02  # g^2, accelX^2 + accelY^2 >= it means tilted [0.0, 1.0] (thesis 3.2.3)
+    HILL_TICKS: int = 8  # consecutive tilted samples without a bump that make a hill [1, 1000] (thesis: 1)
+    WALL_THRESHOLD: int = 500  # wallSignal at which a wall is certainly not the hill [0, 4095] (thesis 3.2.4)
+    BACKUP_DISTANCE: int = 25  # mm backed up after a bump [1, 1000] (thesis 3.2.4, 3.3.3)
+    TURN_TOLERANCE: float = 3.0  # deg, a turn is done this close to its target [0.0, 45.0]
+    BUMP_TURN_LIMIT: int = 90  # deg, Bump Turn gives up without a wall signal [1, 179] (docs/navigation.md)
+    AIM: bool = True  # up direction from atan2(accelY, accelX) (false: keep the arrival heading)
+    AIM_SETTLE: int = 30  # ticks standing still before the tilt is averaged (the stop's deceleration) [0, 1000]
+    AIM_TICKS: int = 20  # ticks averaged for the up direction [1, 1000]
+    REALIGN: bool = True  # re-aim while driving on the ramp
+    ALIGN_TOL: float = 8.0  # deg of smoothed fall-line error that trigger a re-aim [0.0, 180.0]
+    ALIGN_SETTLE: int = 20  # ticks after a drive starts before its error counts (wheel start transient) [0, 1000]
+    ACCEL_FILTER: float = 0.2  # weight of a new sample in the smoothed accelerometer [0.01, 1.0]
+    SIDE_STEP: bool = True  # a side cliff on the ramp is a side edge: small step away
+    EDGE_TURN: int = 35  # deg turned away from a side edge [1, 179]
+    EDGE_DRIVE: int = 80  # mm driven away from a side edge [1, 5000]
+    AVOID_TURN: int = 60  # deg turned away from an obstacle [1, 179] (thesis 3.3.2)
+    AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
+    AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
+    FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
+    x: float = 0.0  # cells, dead-reckoned position (thesis 3.1)
+    y: float = 0.0  # cells
+    d0: int = 0  # mm, netDistance at the start of the current move
+    h0: float = 0.0  # deg, heading at the start of the current move
+    a0: int = 0  # deg, netAngle at the start of the current turn
+    blocked: float = 0.0  # deg, heading that was just blocked (thesis 3.2.2)
+    target: float = 0.0  # deg, heading chosen on the grid (thesis 3.2.2)
+    turn_sign: int = 1  # +1 turn CCW, -1 turn CW
+    tilt: int = 0  # consecutive tilted samples in the search
+    n: int = 0  # ticks in the current aim or ramp drive
+    sx: float = 0.0  # g, summed accelX while aiming
+    sy: float = 0.0  # g, summed accelY while aiming
+    ax_f: float = 0.0  # g, smoothed accelX on the ramp
+    ay_f: float = 0.0  # g, smoothed accelY on the ramp
+    up_angle: float = 0.0  # deg, heading up the fall line
+    down_angle: float = 0.0  # deg, heading down the fall line
+    avoid_sign: int = 1  # +1 avoid by turning CCW (obstacle or edge on the right), -1 CW
+    avoid_turn: int = 60  # deg of the current avoid turn
+    avoid_drive: int = 200  # mm of the current avoid drive
+    prefer: int = 0  # avoid direction learnt from an edge met while avoiding (0: none yet)
+    flat: int = 0  # consecutive untilted samples in Drive Down
+  root state:
+    name: Controller
+    initial: Paused
+    contract:
+      - always: -500 <= leftWheelSpeed <= 500 and -500 <= rightWheelSpeed <= 500
+    states:
+      - name: Paused
+        # lab template: the robot starts paused and stands still while paused (as controller.yaml)
+        initial: Paused Ready
+        on entry: |
+          leftWheelSpeed = 0
+          rightWheelSpeed = 0
+        contract:
+          - always: leftWheelSpeed == 0 and rightWheelSpeed == 0
+        states:
+          - name: Paused Held
+            transitions:
+              - target: Paused Ready
+                guard: not play
+          - name: Paused Ready
+            transitions:
+              - target: Resuming
+                guard: play
+      - name: Resuming
+        on entry: |
+          leftWheelSpeed = 0
+          rightWheelSpeed = 0
+        transitions:
+          - target: Run History
+            guard: not play
+      - name: Run
+        initial: Search
+        transitions:
+          # a press pauses (inner-first, as controller.yaml)
+          - target: Paused Held
+            guard: play
+        states:
+          - name: Run History
+            type: deep history
+            memory: Search
+          - name: Search
+            initial: Drive
+            transitions:
+              - target: Climb
+                guard: active('Climb Hill')
+            states:
+              - name: Drive
+                # thesis 3.2.4 Drive, at SEARCH_SPEED
+                on entry: |
+                  leftWheelSpeed = SEARCH_SPEED
+                  rightWheelSpeed = SEARCH_SPEED
+                transitions:
+                  # a bump is certain contact (thesis 3.2.4; checked first)
+                  - target: Bump Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 3
+                    action: |
+                      mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+                  # change HILL_TICKS: a tilt that lasts, seen while driving (a collision lasts 2 ticks)
+                  - target: Climb Hill
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    priority: 2
+                    action: |
+                      mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  # thesis 3.2.4 Drive: the wall sensor's Boolean
+                  - target: Test for Hill
+                    guard: wall
+                    priority: 1
+                    action: |
+                      mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                  # count consecutive tilted samples ('not play': leave a press to the pause)
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: tilt = tilt + 1
+                  - guard: not play and tilt > 0 and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: tilt = 0
+              - name: Test for Hill
+                # thesis 3.2.4: half speed while the wall sensor tells a wall from the hill
+                on entry: |
+                  leftWheelSpeed = SEARCH_SPEED // 2
+                  rightWheelSpeed = SEARCH_SPEED // 2
+                transitions:
+                  # change HILL_TICKS: the bump is checked before the tilt (the thesis checked the tilt
+                  # first and took a collision for the hill, 4.3)
+                  - target: Bump Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 3
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+                  - target: Climb Hill
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    priority: 2
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                  # thesis 3.2.4: a wall, marked; the new heading chosen on the grid (3.2.1, 3.2.2)
+                  - target: Turn
+                    guard: wallSignal >= WALL_THRESHOLD
+                    priority: 1
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
+                  # thesis 3.2.4: back to Drive when the wall sensor's value becomes false
+                  - target: Drive
+                    guard: not wall and not hill_detected(accelX, accelY)
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: tilt = tilt + 1
+                  - guard: not play and tilt > 0 and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: tilt = 0
+              - name: Turn
+                # thesis 3.2.4 Turn, the shorter way round
+                on entry: |
+                  leftWheelSpeed = -turn_sign * TURN_SPEED
+                  rightWheelSpeed = turn_sign * TURN_SPEED
+                transitions:
+                  - target: Drive
+                    guard: wrap180(target - netAngle) * turn_sign <= TURN_TOLERANCE
+                    action: |
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+              - name: Bump Backup
+                # thesis 3.2.4: back up a bit
+                on entry: |
+                  leftWheelSpeed = -TURN_SPEED
+                  rightWheelSpeed = -TURN_SPEED
+                transitions:
+                  - target: Bump Turn
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    action: |
+                      mark_track(x, y, h0 + 180.0, abs(netDistance - d0))
+                      x = advance_x(x, h0, -abs(netDistance - d0))
+                      y = advance_y(y, h0, -abs(netDistance - d0))
+                      a0 = netAngle
+              - name: Bump Turn
+                # thesis 3.2.4: turn toward the obstacle until the wall sensor sees it (search.yaml)
+                on entry: |
+                  leftWheelSpeed = -TURN_SPEED
+                  rightWheelSpeed = TURN_SPEED
+                transitions:
+                  - target: Turn
+                    guard: wallSignal >= WALL_THRESHOLD
+                    priority: 1
+                    action: |
+                      mark_obstacle(x, y, wrap180(netAngle + WALL_SENSOR_ANGLE))
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                  - target: Turn
+                    guard: abs(wrap180(netAngle - a0)) >= BUMP_TURN_LIMIT
+                    action: |
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+              - name: Climb Hill
+                # thesis 3.2.4: the hill has been found
+                type: final
+                on entry: |
+                  leftWheelSpeed = 0
+                  rightWheelSpeed = 0
+          - name: Climb
+            initial: Aim
+            states:
+              - name: Aim
+                # change AIM: stand still, let the stop's deceleration pass (AIM_SETTLE), average the
+                # tilt over AIM_TICKS samples; up = heading + atan2(accelY, accelX) (thesis 3.3.1 found
+                # the same direction by turning and watching accelX).
+                on entry: |
+                  leftWheelSpeed = 0
+                  rightWheelSpeed = 0
+                  n = 0
+                  sx = 0.0
+                  sy = 0.0
+                transitions:
+                  - target: Turn Up
+                    guard: n >= AIM_SETTLE + AIM_TICKS
+                    priority: 1
+                    action: |
+                      up_angle = wrap180(netAngle)
+                      if AIM:
+                          up_angle = wrap180(netAngle + math.degrees(math.atan2(sy, sx)))
+                      turn_sign = turn_direction(up_angle, netAngle)
+                  - guard: not play
+                    action: |
+                      n = n + 1
+                      if n > AIM_SETTLE:
+                          sx = sx + accelX
+                          sy = sy + accelY
+              - name: Turn Up
+                # thesis 3.3.3 Turn Up, the shorter way
+                on entry: |
+                  leftWheelSpeed = -turn_sign * TURN_SPEED
+                  rightWheelSpeed = turn_sign * TURN_SPEED
+                transitions:
+                  - target: Drive Up
+                    guard: wrap180(up_angle - netAngle) * turn_sign <= TURN_TOLERANCE
+              - name: Drive Up
+                # thesis 3.3.3 Drive Up, at CLIMB_SPEED
+                on entry: |
+                  leftWheelSpeed = CLIMB_SPEED
+                  rightWheelSpeed = CLIMB_SPEED
+                  n = 0
+                  ax_f = accelX
+                  ay_f = accelY
+                transitions:
+                  # change SIDE_STEP: a side cliff sensor (at 7 cm forward, 14 cm out) fires before the
+                  # front ones (15 cm forward) at a side edge, after them at the top edge: a side edge
+                  # (checked before the top).
+                  - target: Up Avoid Backup
+                    guard: cliffLeft
+                    priority: 5
+                    action: |
+                      avoid_sign = -1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                      if SIDE_STEP:
+                          avoid_turn = EDGE_TURN
+                          avoid_drive = EDGE_DRIVE
+                          prefer = -1
+                  - target: Up Avoid Backup
+                    guard: cliffRight
+                    priority: 4
+                    action: |
+                      avoid_sign = 1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                      if SIDE_STEP:
+                          avoid_turn = EDGE_TURN
+                          avoid_drive = EDGE_DRIVE
+                          prefer = 1
+                  # thesis 3.3.3: a front cliff sensor is the top edge; down is the way it came
+                  - target: Turn Down
+                    guard: cliffFrontLeft or cliffFrontRight
+                    priority: 3
+                    action: |
+                      down_angle = wrap180(up_angle + 180.0)
+                      turn_sign = turn_direction(down_angle, netAngle)
+                  # thesis 3.3.3: an obstacle on the ramp, avoided away from the bumped side - or the
+                  # way an edge met earlier says (change AVOID_CLIFFS)
+                  - target: Up Avoid Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 2
+                    action: |
+                      avoid_sign = 1
+                      if bumpLeft:
+                          avoid_sign = -1
+                      if AVOID_CLIFFS and prefer != 0:
+                          avoid_sign = prefer
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                  # change REALIGN: off the fall line by more than ALIGN_TOL: re-aim
+                  - target: Turn Up
+                    guard: REALIGN and n >= ALIGN_SETTLE and hill_detected(ax_f, ay_f) and abs(math.degrees(math.atan2(ay_f, ax_f))) > ALIGN_TOL
+                    priority: 1
+                    action: |
+                      up_angle = wrap180(netAngle + math.degrees(math.atan2(ay_f, ax_f)))
+                      turn_sign = turn_direction(up_angle, netAngle)
+                  - guard: not play
+                    action: |
+                      n = n + 1
+                      ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
+                      ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+              - name: Up Avoid Backup
+                # thesis 3.3.3: drive backward
+                on entry: |
+                  leftWheelSpeed = -CLIMB_SPEED
+                  rightWheelSpeed = -CLIMB_SPEED
+                transitions:
+                  - target: Up Avoid Turn
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    action: a0 = netAngle
+              - name: Up Avoid Turn
+                # thesis 3.3.3: turn away from the side it was seen on
+                on entry: |
+                  leftWheelSpeed = -avoid_sign * TURN_SPEED
+                  rightWheelSpeed = avoid_sign * TURN_SPEED
+                transitions:
+                  - target: Up Avoid Drive
+                    guard: abs(wrap180(netAngle - a0)) >= avoid_turn
+                    action: d0 = netDistance
+              - name: Up Avoid Drive
+                # thesis 3.3.3: drive on
+                on entry: |
+                  leftWheelSpeed = CLIMB_SPEED
+                  rightWheelSpeed = CLIMB_SPEED
+                transitions:
+                  # change AVOID_CLIFFS: an edge met while avoiding: back up and go the other way from
+                  # now on (the thesis drove its 200 mm blind, off the ramp's side)
+                  - target: Up Avoid Backup
+                    guard: AVOID_CLIFFS and (cliffLeft or cliffFrontLeft)
+                    priority: 3
+                    action: |
+                      avoid_sign = -1
+                      prefer = -1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = EDGE_DRIVE
+                  - target: Up Avoid Backup
+                    guard: AVOID_CLIFFS and (cliffRight or cliffFrontRight)
+                    priority: 2
+                    action: |
+                      avoid_sign = 1
+                      prefer = 1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = EDGE_DRIVE
+                  # another obstacle while avoiding: further the way an edge said (an edge on one side
+                  # and a box ahead: go round the box on its other side), else the other way
+                  - target: Up Avoid Backup
+                    guard: AVOID_CLIFFS and (bumpLeft or bumpRight)
+                    priority: 1
+                    action: |
+                      avoid_sign = -avoid_sign
+                      if prefer != 0:
+                          avoid_sign = prefer
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                  - target: Turn Up
+                    guard: abs(netDistance - d0) >= avoid_drive
+                    action: turn_sign = turn_direction(up_angle, netAngle)
+              - name: Turn Down
+                # thesis 3.3.3 Turn Down, the shorter way
+                on entry: |
+                  leftWheelSpeed = -turn_sign * TURN_SPEED
+                  rightWheelSpeed = turn_sign * TURN_SPEED
+                transitions:
+                  - target: Drive Down
+                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE
+              - name: Drive Down
+                # thesis 3.3.3 Drive Down, at CLIMB_SPEED; done when the tilt is gone (climb.yaml)
+                on entry: |
+                  leftWheelSpeed = CLIMB_SPEED
+                  rightWheelSpeed = CLIMB_SPEED
+                  n = 0
+                  flat = 0
+                  ax_f = accelX
+                  ay_f = accelY
+                transitions:
+                  - target: Done
+                    guard: not hill_detected(accelX, accelY) and flat + 1 >= FLAT_TICKS
+                    priority: 6
+                  # side edges as in Drive Up (change SIDE_STEP); a front cliff going down is an edge too
+                  - target: Down Avoid Backup
+                    guard: cliffLeft or cliffFrontLeft
+                    priority: 5
+                    action: |
+                      avoid_sign = -1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                      if SIDE_STEP:
+                          avoid_turn = EDGE_TURN
+                          avoid_drive = EDGE_DRIVE
+                  - target: Down Avoid Backup
+                    guard: cliffRight or cliffFrontRight
+                    priority: 4
+                    action: |
+                      avoid_sign = 1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                      if SIDE_STEP:
+                          avoid_turn = EDGE_TURN
+                          avoid_drive = EDGE_DRIVE
+                  - target: Down Avoid Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 3
+                    action: |
+                      avoid_sign = 1
+                      if bumpLeft:
+                          avoid_sign = -1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                  # change REALIGN: down the fall line, the downhill direction is atan2(-accelY, -accelX)
+                  - target: Turn Down
+                    guard: REALIGN and n >= ALIGN_SETTLE and hill_detected(ax_f, ay_f) and abs(math.degrees(math.atan2(-ay_f, -ax_f))) > ALIGN_TOL
+                    priority: 2
+                    action: |
+                      down_angle = wrap180(netAngle + math.degrees(math.atan2(-ay_f, -ax_f)))
+                      turn_sign = turn_direction(down_angle, netAngle)
+                  - guard: not play and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      flat = flat + 1
+                      n = n + 1
+                      ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
+                      ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      flat = 0
+                      n = n + 1
+                      ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
+                      ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+              - name: Down Avoid Backup
+                on entry: |
+                  leftWheelSpeed = -CLIMB_SPEED
+                  rightWheelSpeed = -CLIMB_SPEED
+                transitions:
+                  - target: Down Avoid Turn
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    action: a0 = netAngle
+              - name: Down Avoid Turn
+                on entry: |
+                  leftWheelSpeed = -avoid_sign * TURN_SPEED
+                  rightWheelSpeed = avoid_sign * TURN_SPEED
+                transitions:
+                  - target: Down Avoid Drive
+                    guard: abs(wrap180(netAngle - a0)) >= avoid_turn
+                    action: d0 = netDistance
+              - name: Down Avoid Drive
+                on entry: |
+                  leftWheelSpeed = CLIMB_SPEED
+                  rightWheelSpeed = CLIMB_SPEED
+                transitions:
+                  - target: Down Avoid Backup
+                    guard: AVOID_CLIFFS and (cliffLeft or cliffFrontLeft)
+                    priority: 3
+                    action: |
+                      avoid_sign = -1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = EDGE_DRIVE
+                  - target: Down Avoid Backup
+                    guard: AVOID_CLIFFS and (cliffRight or cliffFrontRight)
+                    priority: 2
+                    action: |
+                      avoid_sign = 1
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = EDGE_DRIVE
+                  - target: Down Avoid Backup
+                    guard: AVOID_CLIFFS and (bumpLeft or bumpRight)
+                    priority: 1
+                    action: |
+                      avoid_sign = -avoid_sign
+                      if prefer != 0:
+                          avoid_sign = prefer
+                      d0 = netDistance
+                      avoid_turn = AVOID_TURN
+                      avoid_drive = AVOID_DRIVE
+                  - target: Turn Down
+                    guard: abs(netDistance - d0) >= avoid_drive
+                    action: turn_sign = turn_direction(down_angle, netAngle)
+              - name: Done
+                # thesis 3.3.3: the final state, wheels stopped
+                type: final
+                on entry: |
+                  leftWheelSpeed = 0
+                  rightWheelSpeed = 0
