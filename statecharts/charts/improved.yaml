@@ -54,7 +54,15 @@ statechart:
     AVOID_TURN: int = 60  # deg turned away from an obstacle [1, 179] (thesis 3.3.2)
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
+    WALL_FOLLOW: bool = True  # every second wall is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
+    FOLLOW_DISTANCE: int = 8000  # mm followed along a wall before the grid chooses again [1, 100000]
+    FOLLOW_SPEED: int = 250  # mm/s, outer wheel while following [1, 500]
+    FOLLOW_INNER: int = 100  # mm/s, inner wheel while veering toward or away from the wall [-500, 500]
+    FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
+    FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
+    FOLLOW_BUMP_TURN: int = 45  # deg turned CCW after a bump while following [1, 179]
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
+    DOWN_SETTLE: int = 40  # ticks of Drive Down before the tilt may end it (the wheels' start) [0, 1000]
     x: float = 0.0  # cells, dead-reckoned position (thesis 3.1)
     y: float = 0.0  # cells
     d0: int = 0  # mm, netDistance at the start of the current move
@@ -76,6 +84,8 @@ statechart:
     avoid_drive: int = 200  # mm of the current avoid drive
     prefer: int = 0  # avoid direction learnt from an edge met while avoiding (0: none yet)
     flat: int = 0  # consecutive untilted samples in Drive Down
+    f0: int = 0  # mm, netDistance where the current wall follow began
+    follow_next: bool = False  # the next wall is followed (set after a grid turn)
   root state:
     name: Controller
     initial: Paused
@@ -175,7 +185,7 @@ statechart:
                   # first and took a collision for the hill, 4.3)
                   - target: Bump Backup
                     guard: bumpLeft or bumpRight
-                    priority: 3
+                    priority: 4
                     action: |
                       mark_track(x, y, h0, abs(netDistance - d0))
                       x = advance_x(x, h0, abs(netDistance - d0))
@@ -186,11 +196,25 @@ statechart:
                       tilt = 0
                   - target: Climb Hill
                     guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    priority: 3
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                  # change WALL_FOLLOW: every second wall is followed (it leads through doorways and
+                  # round the ramp to its foot, where the grid's straight legs rarely arrive)
+                  - target: Follow Away
+                    guard: WALL_FOLLOW and follow_next and wallSignal >= WALL_THRESHOLD
                     priority: 2
                     action: |
                       mark_track(x, y, h0, abs(netDistance - d0))
                       x = advance_x(x, h0, abs(netDistance - d0))
                       y = advance_y(y, h0, abs(netDistance - d0))
+                      mark_obstacle(x, y, wrap180(netAngle + WALL_SENSOR_ANGLE))
+                      d0 = netDistance
+                      f0 = netDistance
+                      follow_next = False
+                      tilt = 0
                   # thesis 3.2.4: a wall, marked; the new heading chosen on the grid (3.2.1, 3.2.2)
                   - target: Turn
                     guard: wallSignal >= WALL_THRESHOLD
@@ -232,6 +256,7 @@ statechart:
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
+                      follow_next = True
               - name: Bump Backup
                 # thesis 3.2.4: back up a bit
                 on entry: |
@@ -264,6 +289,212 @@ statechart:
                       mark_obstacle(x, y, blocked)
                       target = choose_heading(x, y, blocked)
                       turn_sign = turn_direction(target, netAngle)
+              # change WALL_FOLLOW: follow the wall on the right (the wall sensor looks 45 deg forward
+              # right, SPEC §3) by three Moore states - straight, veer toward, veer away - chosen from
+              # wallSignal; dead reckoning integrates the curved track tick by tick.
+              - name: Follow Straight
+                on entry: |
+                  leftWheelSpeed = FOLLOW_SPEED
+                  rightWheelSpeed = FOLLOW_SPEED
+                transitions:
+                  - target: Bump Backup
+                    guard: (bumpLeft or bumpRight) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    priority: 5
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+                  - target: Follow Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 4
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      mark_obstacle(x, y, wrap180(netAngle))
+                      d0 = netDistance
+                      tilt = 0
+                  - target: Climb Hill
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    priority: 3
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
+                  - target: Turn
+                    guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    priority: 2
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      blocked = wrap180(netAngle - 90.0)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
+                  - target: Follow Toward
+                    guard: wallSignal < FOLLOW_FAR
+                    priority: 1
+                  - target: Follow Away
+                    guard: wallSignal > FOLLOW_NEAR
+                  # every tick: integrate the curved track, count tilted samples
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      tilt = tilt + 1
+                  - guard: not play and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      tilt = 0
+              - name: Follow Toward
+                on entry: |
+                  leftWheelSpeed = FOLLOW_SPEED
+                  rightWheelSpeed = FOLLOW_INNER
+                transitions:
+                  - target: Bump Backup
+                    guard: (bumpLeft or bumpRight) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    priority: 5
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+                  - target: Follow Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 4
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      mark_obstacle(x, y, wrap180(netAngle))
+                      d0 = netDistance
+                      tilt = 0
+                  - target: Climb Hill
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    priority: 3
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
+                  - target: Turn
+                    guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    priority: 2
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      blocked = wrap180(netAngle - 90.0)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
+                  - target: Follow Straight
+                    guard: wallSignal >= FOLLOW_FAR
+                    priority: 1
+                  # every tick: integrate the curved track, count tilted samples
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      tilt = tilt + 1
+                  - guard: not play and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      tilt = 0
+              - name: Follow Away
+                on entry: |
+                  leftWheelSpeed = FOLLOW_INNER
+                  rightWheelSpeed = FOLLOW_SPEED
+                transitions:
+                  - target: Bump Backup
+                    guard: (bumpLeft or bumpRight) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    priority: 5
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+                      tilt = 0
+                  - target: Follow Backup
+                    guard: bumpLeft or bumpRight
+                    priority: 4
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      mark_obstacle(x, y, wrap180(netAngle))
+                      d0 = netDistance
+                      tilt = 0
+                  - target: Climb Hill
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    priority: 3
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
+                  - target: Turn
+                    guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    priority: 2
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      blocked = wrap180(netAngle - 90.0)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
+                  - target: Follow Straight
+                    guard: wallSignal <= FOLLOW_NEAR
+                    priority: 1
+                  # every tick: integrate the curved track, count tilted samples
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      tilt = tilt + 1
+                  - guard: not play and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      tilt = 0
+              - name: Follow Backup
+                # a bump while following: back up, then turn away from the wall ahead
+                on entry: |
+                  leftWheelSpeed = -TURN_SPEED
+                  rightWheelSpeed = -TURN_SPEED
+                transitions:
+                  - target: Follow Turn
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), -abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), -abs(netDistance - d0))
+                      d0 = netDistance
+                      a0 = netAngle
+              - name: Follow Turn
+                on entry: |
+                  leftWheelSpeed = -TURN_SPEED
+                  rightWheelSpeed = TURN_SPEED
+                transitions:
+                  - target: Follow Straight
+                    guard: abs(wrap180(netAngle - a0)) >= FOLLOW_BUMP_TURN
+                    action: d0 = netDistance
               - name: Climb Hill
                 # thesis 3.2.4: the hill has been found
                 type: final
@@ -452,8 +683,11 @@ statechart:
                   ax_f = accelX
                   ay_f = accelY
                 transitions:
+                  # climb.yaml's FLAT_TICKS, counted only after DOWN_SETTLE ticks: at CLIMB_SPEED the
+                  # wheels accelerate downhill for ~13 ticks and their specific force cancels part of
+                  # the tilt (a 9 deg ramp read as flat: Done on the ramp)
                   - target: Done
-                    guard: not hill_detected(accelX, accelY) and flat + 1 >= FLAT_TICKS
+                    guard: not hill_detected(accelX, accelY) and n >= DOWN_SETTLE and flat + 1 >= FLAT_TICKS
                     priority: 6
                   # side edges as in Drive Up (change SIDE_STEP); a front cliff going down is an edge too
                   - target: Down Avoid Backup

@@ -1,0 +1,58 @@
+"""The improved controller (issue 11, statecharts/charts/improved.yaml, docs/improved.md).
+
+- the model checks are clean and the chart stays inside the C-translatable subset;
+- sismic and the generated C give the same ticks (reduced caps; the full run is
+  ``hillclimb equivalence --chart statecharts/charts/improved.yaml --worlds nhc1,nhc3``);
+- closed loop, thesis faults: started on the floor before the foot of the ramp and turned up to 35 deg
+  off it (the poses of tests/test_sim_climb_heading.py), the Aim state faces the fall line from
+  atan2(accelY, accelX) and REALIGN keeps it there: Drive Up is within a few degrees of the fall line
+  where the thesis's turning search was 12 deg (issue 9), and the missions succeed;
+- a collision is not a hill: HILL_TICKS consecutive tilted samples are needed (thesis 4.3 failure).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from generator.controller import from_chart
+from generator.equivalence import EquivalenceCase, run_case
+from sim.mission import run_missions
+from sim.world.builtin import load_world
+from statecharts.analysis import check_model
+from statecharts.loader import load_chart
+from tests.test_sim_climb_heading import drive_up_error, near_the_foot
+
+CHART = Path(__file__).resolve().parents[1] / "statecharts" / "charts" / "improved.yaml"
+
+
+def test_improved_chart_checks_clean() -> None:
+    findings = check_model(load_chart(CHART))
+    assert [f for f in findings if f.severity in ("error", "warning")] == []
+
+
+def test_sismic_and_c_identical_on_the_ramp() -> None:
+    """nhc1 from the start (search, follow, pause/resume at 60/65 s) and nhc3 with thesis faults."""
+    for case, cap in ((EquivalenceCase("nhc1", "clean", 1), 80.0), (EquivalenceCase("nhc3", "thesis", 2), 60.0)):
+        report = run_case(case, chart=CHART, max_time=cap)
+        assert report.equivalent, report.divergence_text()
+
+
+def test_climb_follows_the_fall_line_and_succeeds() -> None:
+    errors: list[float] = []
+    outcomes: list[str] = []
+    for name in ("nhc1", "nhc3"):
+        world = load_world(name)
+        seeds = list(range(10))
+        runs = run_missions(world, from_chart(CHART, n=len(seeds)), seeds=seeds, faults="thesis",
+                            max_time=300.0, start_poses=near_the_foot(world, len(seeds), seed=0), record=True)
+        for run in runs:
+            assert run.trace is not None
+            outcomes.append(run.outcome)
+            error = drive_up_error(run.trace)
+            if error is not None:
+                errors.append(error)
+    assert len(errors) >= 18, outcomes
+    assert float(np.median(errors)) <= 5.0, sorted(errors)
+    assert outcomes.count("success") >= 18, outcomes
