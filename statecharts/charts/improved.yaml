@@ -39,6 +39,7 @@ statechart:
     HILL_TICKS: int = 8  # consecutive tilted samples without a bump that make a hill [1, 1000] (thesis: 1)
     WALL_THRESHOLD: int = 500  # wallSignal at which a wall is certainly not the hill [0, 4095] (thesis 3.2.4)
     BACKUP_DISTANCE: int = 25  # mm backed up after a bump [1, 1000] (thesis 3.2.4, 3.3.3)
+    REBUMP_BACKUP: int = 100  # mm more backed up per bump that follows a drive of under 50 mm (0: thesis) [0, 1000]
     TURN_TOLERANCE: float = 3.0  # deg, a turn is done this close to its target [0.0, 45.0]
     BUMP_TURN_LIMIT: int = 90  # deg, Bump Turn gives up without a wall signal [1, 179] (docs/navigation.md)
     AIM: bool = True  # up direction from atan2(accelY, accelX) (false: keep the arrival heading)
@@ -84,6 +85,8 @@ statechart:
     avoid_drive: int = 200  # mm of the current avoid drive
     prefer: int = 0  # avoid direction learnt from an edge met while avoiding (0: none yet)
     flat: int = 0  # consecutive untilted samples in Drive Down
+    rebump: int = 0  # bumps in a row after drives of under 50 mm (pinned in a corner)
+    backup: int = 25  # mm of the current Bump Backup
     f0: int = 0  # mm, netDistance where the current wall follow began
     follow_next: bool = False  # the next wall is followed (set after a grid turn)
   root state:
@@ -143,6 +146,11 @@ statechart:
                     guard: bumpLeft or bumpRight
                     priority: 3
                     action: |
+                      if abs(netDistance - d0) < 50:
+                          rebump = min(rebump + 1, 4)
+                      else:
+                          rebump = 0
+                      backup = BACKUP_DISTANCE + REBUMP_BACKUP * rebump
                       mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
@@ -187,6 +195,11 @@ statechart:
                     guard: bumpLeft or bumpRight
                     priority: 4
                     action: |
+                      if abs(netDistance - d0) < 50:
+                          rebump = min(rebump + 1, 4)
+                      else:
+                          rebump = 0
+                      backup = BACKUP_DISTANCE + REBUMP_BACKUP * rebump
                       mark_track(x, y, h0, abs(netDistance - d0))
                       x = advance_x(x, h0, abs(netDistance - d0))
                       y = advance_y(y, h0, abs(netDistance - d0))
@@ -263,8 +276,9 @@ statechart:
                   leftWheelSpeed = -TURN_SPEED
                   rightWheelSpeed = -TURN_SPEED
                 transitions:
+                  # change REBUMP_BACKUP: pinned (bump after bump with no drive between) backs up further
                   - target: Bump Turn
-                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    guard: abs(netDistance - d0) >= backup
                     action: |
                       mark_track(x, y, h0 + 180.0, abs(netDistance - d0))
                       x = advance_x(x, h0, -abs(netDistance - d0))
@@ -580,6 +594,7 @@ statechart:
                     action: |
                       down_angle = wrap180(up_angle + 180.0)
                       turn_sign = turn_direction(down_angle, netAngle)
+                      prefer = 0
                   # thesis 3.3.3: an obstacle on the ramp, avoided away from the bumped side - or the
                   # way an edge met earlier says (change AVOID_CLIFFS)
                   - target: Up Avoid Backup
@@ -701,6 +716,7 @@ statechart:
                       if SIDE_STEP:
                           avoid_turn = EDGE_TURN
                           avoid_drive = EDGE_DRIVE
+                          prefer = -1
                   - target: Down Avoid Backup
                     guard: cliffRight or cliffFrontRight
                     priority: 4
@@ -712,6 +728,7 @@ statechart:
                       if SIDE_STEP:
                           avoid_turn = EDGE_TURN
                           avoid_drive = EDGE_DRIVE
+                          prefer = 1
                   - target: Down Avoid Backup
                     guard: bumpLeft or bumpRight
                     priority: 3
@@ -719,6 +736,8 @@ statechart:
                       avoid_sign = 1
                       if bumpLeft:
                           avoid_sign = -1
+                      if AVOID_CLIFFS and prefer != 0:
+                          avoid_sign = prefer
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
                       avoid_drive = AVOID_DRIVE
@@ -769,6 +788,7 @@ statechart:
                     priority: 3
                     action: |
                       avoid_sign = -1
+                      prefer = -1
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
                       avoid_drive = EDGE_DRIVE
@@ -777,6 +797,7 @@ statechart:
                     priority: 2
                     action: |
                       avoid_sign = 1
+                      prefer = 1
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
                       avoid_drive = EDGE_DRIVE
