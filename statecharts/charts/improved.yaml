@@ -28,7 +28,8 @@ statechart:
   preamble: |
     SEARCH_SPEED: int = 350  # mm/s, forward speed of the search's Drive [1, 500] (thesis 3.2.4: DRIVE_SPEED 40)
     CLIMB_SPEED: int = 100  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40)
-    TURN_SPEED: int = 150  # mm/s per wheel, turning in place [1, 500] (thesis charts: 50)
+    TURN_SPEED: int = 150  # mm/s per wheel, turning in place in the search [1, 500] (thesis charts: 50)
+    CLIMB_TURN_SPEED: int = 50  # mm/s per wheel, turning on the ramp: slow, the wheels' 0.5 m/s2 braking overshoots a 150 mm/s turn by ~10 deg [1, 500]
     N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
     SEARCH_DISTANCE: int = 5000  # mm, reach of one ray [0, 100000] (thesis 3.2.2)
@@ -546,8 +547,8 @@ statechart:
               - name: Turn Up
                 # thesis 3.3.3 Turn Up, the shorter way
                 on entry: |
-                  leftWheelSpeed = -turn_sign * TURN_SPEED
-                  rightWheelSpeed = turn_sign * TURN_SPEED
+                  leftWheelSpeed = -turn_sign * CLIMB_TURN_SPEED
+                  rightWheelSpeed = turn_sign * CLIMB_TURN_SPEED
                 transitions:
                   - target: Drive Up
                     guard: wrap180(up_angle - netAngle) * turn_sign <= TURN_TOLERANCE
@@ -633,8 +634,8 @@ statechart:
               - name: Up Avoid Turn
                 # thesis 3.3.3: turn away from the side it was seen on
                 on entry: |
-                  leftWheelSpeed = -avoid_sign * TURN_SPEED
-                  rightWheelSpeed = avoid_sign * TURN_SPEED
+                  leftWheelSpeed = -avoid_sign * CLIMB_TURN_SPEED
+                  rightWheelSpeed = avoid_sign * CLIMB_TURN_SPEED
                 transitions:
                   - target: Up Avoid Drive
                     guard: abs(wrap180(netAngle - a0)) >= avoid_turn
@@ -683,8 +684,8 @@ statechart:
               - name: Turn Down
                 # thesis 3.3.3 Turn Down, the shorter way
                 on entry: |
-                  leftWheelSpeed = -turn_sign * TURN_SPEED
-                  rightWheelSpeed = turn_sign * TURN_SPEED
+                  leftWheelSpeed = -turn_sign * CLIMB_TURN_SPEED
+                  rightWheelSpeed = turn_sign * CLIMB_TURN_SPEED
                 transitions:
                   - target: Drive Down
                     guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE
@@ -772,8 +773,8 @@ statechart:
                     action: a0 = netAngle
               - name: Down Avoid Turn
                 on entry: |
-                  leftWheelSpeed = -avoid_sign * TURN_SPEED
-                  rightWheelSpeed = avoid_sign * TURN_SPEED
+                  leftWheelSpeed = -avoid_sign * CLIMB_TURN_SPEED
+                  rightWheelSpeed = avoid_sign * CLIMB_TURN_SPEED
                 transitions:
                   - target: Down Avoid Drive
                     guard: abs(wrap180(netAngle - a0)) >= avoid_turn

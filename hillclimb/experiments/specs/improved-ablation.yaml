@@ -6,13 +6,16 @@ controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
 settings:
-  - {}
-  - {HILL_TICKS: 1}
-  - {SEARCH_SPEED: 40, TURN_SPEED: 50, CLIMB_SPEED: 40}
-  - {AIM: false}
-  - {REALIGN: false}
-  - {SIDE_STEP: false}
-  - {AVOID_CLIFFS: false}
+  - {}                                # improved.yaml as committed
+  - {HILL_TICKS: 1}                   # a hill is one tilted sample (thesis 3.2.3)
+  - {SEARCH_SPEED: 40, TURN_SPEED: 50, CLIMB_SPEED: 40}   # the thesis's speeds
+  - {WALL_FOLLOW: false}              # the grid's straight legs only (thesis 3.2.2)
+  - {REBUMP_BACKUP: 0}                # always back up 25 mm (thesis 3.2.4)
+  - {AIM: false}                      # drive up along the arrival heading
+  - {REALIGN: false}                  # one Turn Up, then drive blind (thesis 3.3.3)
+  - {SIDE_STEP: false}                # a side cliff gets the 60 deg / 200 mm obstacle manoeuvre
+  - {AVOID_CLIFFS: false}             # the avoid drive does not watch the cliff sensors
+  - {CLIMB_TURN_SPEED: 150}           # turn on the ramp as fast as in the search
 worlds: [{generate: {seeds: [1, 40], family: mixed}}]
 seeds: 1
 faults: thesis
