@@ -34,7 +34,8 @@ def test_improved_chart_checks_clean() -> None:
 
 def test_sismic_and_c_identical_on_the_ramp() -> None:
     """nhc1 from the start (search, follow, pause/resume at 60/65 s) and nhc3 with thesis faults."""
-    for case, cap in ((EquivalenceCase("nhc1", "clean", 1), 80.0), (EquivalenceCase("nhc3", "thesis", 2), 60.0)):
+    cases = ((EquivalenceCase("nhc1", "clean", 1), 80.0), (EquivalenceCase("nhc3", "thesis", 2), 60.0))
+    for case, cap in cases:
         report = run_case(case, chart=CHART, max_time=cap)
         assert report.equivalent, report.divergence_text()
 

@@ -1,0 +1,14 @@
+# Issue 11: the CyberSim worlds with a ramp (NHC1, NHC3, south ramp left; 'Ramps and hills' needs the
+# terrain branch), thesis controller, thesis faults, 5 cm / 10 deg start jitter, 3 600 s cap.
+name: cybersim-thesis
+description: "Issue 11: CyberSim ramp worlds, thesis controller"
+controller:
+  kind: c
+worlds: [nhc1, nhc3, south-ramp-left]
+seeds: 20
+faults: thesis
+start_jitter:
+  position_sd: 0.05     # m
+  heading_sd_deg: 10.0
+max_time: 3600          # s
+batch: 10
