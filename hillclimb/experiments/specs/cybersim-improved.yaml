@@ -6,7 +6,7 @@ controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
 worlds: [nhc1, nhc3, south-ramp-left]
-seeds: 20
+seeds: 50
 faults: thesis
 start_jitter:
   position_sd: 0.05     # m

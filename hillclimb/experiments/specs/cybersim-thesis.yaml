@@ -5,7 +5,7 @@ description: "Issue 11: CyberSim ramp worlds, thesis controller"
 controller:
   kind: c
 worlds: [nhc1, nhc3, south-ramp-left]
-seeds: 20
+seeds: 50
 faults: thesis
 start_jitter:
   position_sd: 0.05     # m
