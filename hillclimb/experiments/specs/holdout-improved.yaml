@@ -5,7 +5,7 @@ description: "Issue 11 held-out evaluation: improved controller, mixed worlds 50
 controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
-worlds: [{generate: {seeds: [5001, 5200], family: mixed}}]
+worlds: [{generate: {seeds: [5001, 5201], family: mixed}}]
 seeds: 1
 faults: thesis
 start_jitter:

@@ -1,5 +1,5 @@
 # Issue 11: the climb changes of improved.yaml whose effect improved-ablation (39 design worlds) could not
-# resolve, on 99 design worlds (family mixed seeds 1-100; never the held-out 5001-5200). Runs shared with
+# resolve, on 99 design worlds (family mixed seeds 1-99; never the held-out 5001-5200). Runs shared with
 # improved-ablation in one database are reused.
 name: improved-ablation-climb
 description: "improved.yaml: climb changes with and without them (99 design worlds)"

@@ -1,5 +1,5 @@
-# Issue 11 ablations of improved.yaml on DESIGN worlds (family mixed seeds 1-40, a subset of the design
-# range 1-400; never the held-out 5001-5200): the default, then each change switched back to the thesis.
+# Issue 11 ablations of improved.yaml on DESIGN worlds (family mixed seeds 1-39 - [1, 40] is half-open -, a
+# subset of the design range 1-400; never the held-out 5001-5200): the default, then each change switched back to the thesis.
 name: improved-ablation
 description: "improved.yaml: each change with and without it (design worlds)"
 controller:
