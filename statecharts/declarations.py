@@ -158,7 +158,7 @@ def parse_preamble(
         value = _coerce(raw, ctype)
         if value is None:
             raise ChartError(f"{where}: {raw!r} is not a {ctype}", file=file, line=at)
-        if ctype == "int" and not INT64_RANGE[0] <= value <= INT64_RANGE[1]:  # type: ignore[operator]
+        if ctype == "int" and not INT64_RANGE[0] <= value <= INT64_RANGE[1]:
             raise ChartError(f"{where}: {raw} does not fit in a 64-bit int (the C type int64_t)",
                              file=file, line=at)
         if name in decls:
