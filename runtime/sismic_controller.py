@@ -116,7 +116,9 @@ class SismicController:
         self.params = dict(params or {})
         self.period_s = float(period_s)
         self.model = load_chart(chart if chart is not None else DEFAULT_CHART, params=dict(params or {}))
-        self.statechart = to_sismic(self.model)
+        #: code as sismic runs it → the chart's text, so messages quote what the author wrote
+        self.sources: dict[str, str] = {}
+        self.statechart = to_sismic(self.model, sources=self.sources)
         self._labels = transition_labels(self.model, self.statechart)  # trace labels, with ordinals
         self._climb, self._done = climb_state, done_state
         self._fields = [f for f in INPUTS_DTYPE.names or () if f in self.model.inputs_used]
@@ -216,12 +218,15 @@ class SismicController:
                 raise
             if initialising:
                 self._initial_errors.append(exc)
-            self.violations[i] = describe_violation(exc, now)
+            self.violations[i] = describe_violation(exc, now, self.sources)
             return None
         except CodeEvaluationError as exc:
             active = "+".join(sorted(self.statechart.leaf_for(list(interp._configuration)))) or "-"
+            message = str(exc)
+            for written, text in self.sources.items():
+                message = message.replace(f"'{written}'", f"'{text}'")
             raise SimulationError(
-                f"chart code failed at t = {now:.3f} s (robot {i}, active: {active}): {exc}",
+                f"chart code failed at t = {now:.3f} s (robot {i}, active: {active}): {message}",
                 file=self.model.source,
             ) from None
 
@@ -243,8 +248,9 @@ class SismicController:
         return self.contexts[i]
 
 
-def describe_violation(exc: ContractError, now: float) -> str:
-    """``invariant 'x >= 0' of state Drive violated at t = 1.230 s`` for a sismic ContractError."""
+def describe_violation(exc: ContractError, now: float, sources: Mapping[str, str] | None = None) -> str:
+    """``invariant 'x >= 0' of state Drive violated at t = 1.230 s`` for a sismic ContractError
+    (``sources``: code as sismic ran it → the chart's own text, quoted instead)."""
     kind = {"PreconditionError": "precondition", "PostconditionError": "postcondition",
             "InvariantError": "invariant"}.get(type(exc).__name__, "contract")
     obj = exc.obj
@@ -252,4 +258,6 @@ def describe_violation(exc: ContractError, now: float) -> str:
         where = f"transition {obj.source}->{obj.target or ''}"
     else:
         where = f"state {getattr(obj, 'name', obj)}"
-    return f"{kind} {exc.condition!r} of {where} violated at t = {now:.3f} s"
+    condition = str(exc.condition).strip()
+    condition = (sources or {}).get(condition, condition)
+    return f"{kind} {condition!r} of {where} violated at t = {now:.3f} s"

@@ -41,6 +41,8 @@ class _Writer:
 
     def __init__(self, model: ChartModel, *, checked: bool) -> None:
         self.model, self.checked = model, checked
+        #: code as sismic gets it → the chart's own text (same syntax tree), for messages
+        self.sources: dict[str, str] = {}
 
     def code(self, text: str, key: tuple[str, object, str]) -> str:
         if not self.checked:
@@ -52,7 +54,9 @@ class _Writer:
                 "sismic",
                 file=self.model.source,
             )
-        return _code(unparse(tree))
+        written = unparse(tree)
+        self.sources[written.strip()] = text.strip()
+        return _code(written)
 
     def contract(self, kind: str, owner: object, contracts: Contracts) -> list[dict[str, str]]:
         out = []
@@ -107,10 +111,14 @@ def _state(model: ChartModel, name: str, w: _Writer) -> dict[str, Any]:
     return out
 
 
-def to_sismic_dict(model: ChartModel, *, checked: bool = True) -> dict[str, Any]:
+def to_sismic_dict(
+    model: ChartModel, *, checked: bool = True, sources: dict[str, str] | None = None
+) -> dict[str, Any]:
     """The plain sismic mapping of ``model`` (what :func:`to_sismic_yaml` writes).
 
     :param checked: write code from the checked trees (refusing code without one), else as written.
+    :param sources: filled with code as written for sismic → the chart's own text of it (error messages
+        quote what the author wrote, e.g. ``x = 10 // n``, not the unparsed ``x = (10 // n)``).
     :raises ChartError: ``checked`` and some code has no checked tree.
     """
     chart: dict[str, Any] = {"name": model.name}
@@ -119,29 +127,36 @@ def to_sismic_dict(model: ChartModel, *, checked: bool = True) -> dict[str, Any]
     preamble = preamble_source(model.declarations, uses_math=model.uses_math)
     if preamble:
         chart["preamble"] = LiteralScalarString(preamble + "\n")
-    chart["root state"] = _state(model, model.root, _Writer(model, checked=checked))
+    writer = _Writer(model, checked=checked)
+    chart["root state"] = _state(model, model.root, writer)
+    if sources is not None:
+        sources.update(writer.sources)
     return {"statechart": chart}
 
 
-def to_sismic_yaml(model: ChartModel, *, checked: bool = True) -> str:
+def to_sismic_yaml(
+    model: ChartModel, *, checked: bool = True, sources: dict[str, str] | None = None
+) -> str:
     """``model`` as plain sismic YAML text (includes composed, parameter values applied); see
-    :func:`to_sismic_dict` for ``checked``."""
+    :func:`to_sismic_dict` for ``checked`` and ``sources``."""
     out = StringIO()
     yaml = YAML(typ="rt")
     yaml.default_flow_style = False
     yaml.width = 4096
-    yaml.dump(to_sismic_dict(model, checked=checked), out)
+    yaml.dump(to_sismic_dict(model, checked=checked, sources=sources), out)
     return out.getvalue()
 
 
-def to_sismic(model: ChartModel, *, checked: bool = True) -> Statechart:
+def to_sismic(
+    model: ChartModel, *, checked: bool = True, sources: dict[str, str] | None = None
+) -> Statechart:
     """A validated sismic statechart equivalent to ``model``, its code written from the checked trees
     (``checked=False``: as written, for a diagram of a leniently loaded chart; never to interpret).
 
     :raises ChartError: when sismic rejects the chart (e.g. a compound state without a valid initial),
         or ``checked`` and some code is outside the checked subset.
     """
-    yaml_text = to_sismic_yaml(model, checked=checked)
+    yaml_text = to_sismic_yaml(model, checked=checked, sources=sources)
     try:
         return import_from_yaml(yaml_text)
     except StatechartError as exc:

@@ -64,9 +64,10 @@ def recordings(libraries: dict[str, Path]) -> dict[str, tuple[np.ndarray, np.nda
         ctl = from_chart(None, n=1, via_stream=True)
         ticks, commands, result = record_mission(load_world(world), ctl, seed=seed, faults="thesis",
                                                  max_time=MAX_TIME)
-        # whatever the outcome, every call of the mission was recorded: the controller is also called
-        # on the tick at which the referee ends it
-        assert result.outcome != "error" and len(ticks) == result.ticks + 1, (world, result)
+        # every call of the mission was recorded: the controller is also called on the tick at which
+        # the referee ends a mission; at the time cap the simulation stops without that last call
+        last_call = 0 if result.outcome == "timeout" else 1
+        assert result.outcome != "error" and len(ticks) == result.ticks + last_call, (world, result)
         out[world] = (ticks, commands)
     # malformed calls spliced into NHC1 while the robot drives: the good call after each bad one
     # continues the mission, so the return codes and the state after a refusal are both compared
