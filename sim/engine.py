@@ -25,7 +25,7 @@ import numpy as np
 from numba import njit
 
 from hillclimb.errors import SimulationError
-from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, SimConfig
+from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP, SimConfig
 from sim.contacts import resolve_xy
 from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
@@ -71,6 +71,7 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WHEEL_TRACK
 from sim.scene import R_LEN, Scene, compile_scene
 from sim.sensors import CLIFF_F, CLIFF_L, sense
+from sim.terrain import has_terrain, resolve_terrain, steep, terrain_frame, travel_factor
 from sim.world.model import StartPose, World
 
 
@@ -89,6 +90,8 @@ def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.
     """3-D pose, odometry report and sensors for the inputs of ``tick``; returns the cosine and
     sine of the heading (computed once per tick)."""
     c, s = frame(st, ramps, pose)
+    if has_terrain(cfg) and int(st[S_SURF]) == 0:  # mesh terrain: the body rests on the ground
+        terrain_frame(cfg, st[S_U], st[S_V], c, s, cfg[C_WDROP], pose)
     st[S_X], st[S_Y], st[S_Z] = pose[0, 0], pose[0, 1], pose[0, 2]
     st[S_WH] = math.atan2(pose[1, 1], pose[1, 0])
     st[S_TICK] = tick
@@ -129,6 +132,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
     dt_s = dt / nsub
     vmax = cfg[C_VMAX] / 1000.0
     running = 0
+    terrain = has_terrain(cfg)
     for i in range(states.shape[0]):
         st = states[i]
         if st[S_OUT] != RUNNING:
@@ -153,14 +157,21 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             ch, sh = math.cos(hm), math.sin(hm)
             mx, my = ds * ch, ds * sh
             x0, y0 = st[S_U], st[S_V]
+            kt = 1.0
+            if terrain and surf == 0:  # mesh terrain: horizontal share of the distance driven
+                kt = travel_factor(cfg, x0, y0, ch, sh)
+                mx, my = mx * kt, my * kt
             contact, approach, nx, ny, x1, y1 = resolve_xy(x0 + mx, y0 + my, segs, bounds[surf, 0],
                                                            bounds[surf, 2], mx, my)
+            if terrain and surf == 0:  # mesh terrain: steep rising ground is a wall (sim.terrain)
+                contact, approach, nx, ny, x1, y1 = resolve_terrain(cfg, x0, y0, x1, y1, ch, sh, contact,
+                                                                    approach, nx, ny)
             st[S_U], st[S_V] = x1, y1
             h = st[S_H] + dphi
             st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
             ddx, ddy = x1 - x0, y1 - y0
-            st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy)
-            st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh)
+            st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy) / kt
+            st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh) / kt
             st[S_ODA] += math.degrees(dphi)
             pressed = approach > 1e-12
             if pressed and st[S_CONTACT] == 0:
@@ -176,6 +187,9 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             if change_surface(st, ramps, cfg[C_MAXSTEP]):
                 fell = True
                 break
+            if terrain and surf == 0 and steep(cfg, st[S_U], st[S_V]):
+                fell = True  # mesh terrain: centre of mass over ground too steep to stand on
+                break
         st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
         st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
         st[S_ACCF] = (st[S_VLIN] - v_before) / dt
@@ -189,6 +203,8 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             for k in (1, 2):
                 if st[S_U] + c * CLIFF_F[k] - s * CLIFF_L[k] > ramps[surf - 1][R_LEN]:
                     over_top = True
+        elif terrain:  # mesh terrain: a front cliff sensor over a drop (a hill's top edge, sim.referee)
+            over_top = rec[i]["cliffFrontLeft"] > 0 or rec[i]["cliffFrontRight"] > 0
         judge_motion(st, ramps, over_top, fell, tick + 1, cfg)
         if st[S_OUT] != RUNNING:
             active[i] = False
@@ -223,6 +239,9 @@ class Simulator:
         self.scene: Scene = compile_scene(world, self.config)
         self.max_ticks = int(math.ceil(max_time / self.config.dt - 1e-9))
         self.cfg = self.config.kernel_array(max_ticks=self.max_ticks)
+        if world.terrain is not None:  # mesh terrain rides after the settings (sim.terrain)
+            self.cfg = np.concatenate([self.cfg, world.terrain.kernel_block(
+                self.config.wall_sensor_height, self.config.body_clearance)])
         self.fault_array = self.faults.as_array()
         self.presses = self.config.press_intervals()
         self.noise = NoiseSource(self.seeds, enabled=not self.faults.is_clean,

@@ -58,6 +58,10 @@ from sim.kinematics import (
 )
 from sim.robot import GRAVITY, WALL_SENSOR_RANGE, wall_ray_body_exit
 from sim.scene import R_LEN, R_WID
+from sim.terrain import bumps as terrain_bumps
+from sim.terrain import depth as terrain_depth
+from sim.terrain import has_terrain
+from sim.terrain import ray as terrain_ray
 
 IR_K = 0.075
 RAY_EXIT = wall_ray_body_exit()
@@ -100,6 +104,9 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     ox, oy = px - s * 0.04, py + c * 0.04
     dx, dy = (c + s) * 0.7071067811865476, (s - c) * 0.7071067811865476
     t = ray_cast(ox, oy, dx, dy, segs, bounds[surf, 1], bounds[surf, 3], WALL_SENSOR_RANGE)
+    terrain = has_terrain(cfg) and surf == 0  # mesh terrain under the robot (sim.terrain)
+    if terrain:
+        t = min(t, terrain_ray(cfg, pose, WALL_SENSOR_RANGE))
     signal = 0
     if t <= WALL_SENSOR_RANGE:
         gap = (t - RAY_EXIT) * math.exp(faults[F_WALL] * noise[3])
@@ -109,6 +116,9 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     # bumpers
     left, right, behind = touch_scan(px, py, c, s, segs, bounds[surf, 0], bounds[surf, 2], cfg[C_BOTH],
                                      faults[F_BUMPR])
+    if terrain:
+        t_left, t_right = terrain_bumps(cfg, px, py, c, s, cfg[C_BOTH])
+        left, right = left or t_left, right or t_right
     if behind and noise[4] < faults[F_BUMP]:
         if noise[5] < 0.5:
             left = True
@@ -119,7 +129,8 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     # cliff sensors and wheel drops
     for k in range(4):
         fk, lk = CLIFF_F[k], CLIFF_L[k]
-        d = drop_depth(surf, ramps, px + c * fk - s * lk, py + s * fk + c * lk)
+        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
+        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
         sig = int(math.floor(1500.0 * max(0.0, 1.0 - max(0.0, d) / 0.05) + 0.5))
         flag = 1 if d > cfg[C_CLIFF] else 0
         if k == 0:
@@ -133,7 +144,8 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     missed = noise[6] < faults[F_WDROP]
     for k in range(3):
         fk, lk = WHEEL_F[k], WHEEL_L[k]
-        d = drop_depth(surf, ramps, px + c * fk - s * lk, py + s * fk + c * lk)
+        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
+        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
         flag = 1 if d > cfg[C_WDROP] and not missed else 0
         if k == 0:
             r["wheeldropLeft"] = flag

@@ -7,6 +7,9 @@ What is read (SPEC §5):
   blocks and walls become :class:`Solid` prisms (:mod:`sim.world.mesh`). Without a model file (the
   "Flat Ground" of the small test scenes) the floor is unbounded in CyberSim; the arena is then the
   bounding box of everything in the scene padded by :data:`FLAT_GROUND_MARGIN` (with a warning).
+* A scene mesh with sloped upward facets (hills, curved ramps: "Ramps and hills") becomes drivable
+  **terrain** instead — one height field of the whole mesh (:mod:`sim.terrain`; its ground level is
+  z = 0, boxes are shifted with it) — rather than prisms.
 * ``3D_Physics_Box`` obstacles — :class:`Box`. A thin tilted board whose low end reaches the floor is a
   ``ramp`` (the hill, ``Board_O1``), everything else a ``block``. CyberSim boxes with ``Kinematic = 0``
   are dynamic bodies the robot could push; the simulator has no movable boxes, so they are imported as
@@ -30,10 +33,11 @@ import numpy as np
 from shapely.geometry import Point
 
 from hillclimb.errors import WorldError
+from sim.terrain import Terrain, terrain_from_mesh
 from sim.world.lvdata import LVDocument, Node
-from sim.world.mesh import footprint_tuple, mesh_solids
+from sim.world.mesh import FLOOR_TOLERANCE, footprint_tuple, mesh_solids
 from sim.world.model import Box, Solid, StartPose, World
-from sim.world.stl import read_stl
+from sim.world.stl import facet_normals, read_stl
 
 #: margin (m) around the scene's objects when the floor is CyberSim's unbounded flat ground.
 FLAT_GROUND_MARGIN = 2.0
@@ -44,6 +48,8 @@ RAMP_TILT_RANGE = (2.0, 30.0)
 #: … and its low end is at most this high above the floor (m).
 RAMP_FOOT_TOLERANCE = 0.02
 _POLYGON_SIDES = 24
+#: an upward facet is sloped (terrain) when its normal's z is in (SLOPED_MIN_NZ, FLAT_MIN_NZ] (as mesh.py)
+SLOPED_MIN_NZ, FLAT_MIN_NZ = 0.01, 0.999
 
 
 def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[World, list[str]]:
@@ -61,10 +67,11 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
     boxes: list[Box] = []
     starts: list[tuple[StartPose, str]] = []
     mesh_bounds: list[np.ndarray] = []
+    terrains: list[tuple[Terrain, float]] = []
     for obj in engine.elements("Object"):
         cls = obj.lv_class
         if cls == "3D_Physics_Plane":
-            solids.extend(_plane(doc, obj, mesh_bounds, warnings))
+            solids.extend(_plane(doc, obj, mesh_bounds, warnings, terrains))
         elif cls != "ODESimulator_Event":
             warnings.append(f"line {obj.line}: engine object of class {cls!r} ignored")
     robots = engine.child("Robots")
@@ -89,6 +96,14 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
     if len(starts) > 1:
         warnings.append(f"{len(starts)} robots; the first ({starts[0][1]}) gives the start pose")
     start = starts[0][0]
+    terrain = None
+    if terrains:
+        if len(terrains) > 1:
+            warnings.append(f"{len(terrains)} terrain meshes; only the first is used")
+        terrain, base = terrains[0]
+        if base != 0.0:  # the terrain's ground is the floor z = 0: boxes move with it
+            boxes = [Box(b.name, (b.position[0], b.position[1], b.position[2] - base), b.axis, b.angle,
+                         b.size, b.role) for b in boxes]
     arena = _arena(mesh_bounds, boxes, solids, start, warnings)
     notes = _ramp_notes(boxes)
     stem = doc.path.name.removesuffix(".xml")
@@ -100,6 +115,7 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
         boxes=tuple(boxes),
         source=f"CyberSim: {doc.path.name}",
         notes=tuple(notes),
+        terrain=terrain,
     ), warnings
 
 
@@ -125,7 +141,8 @@ def _base(doc: LVDocument, obj: Node, cluster: str) -> tuple[Node, str]:
     return base, ident
 
 
-def _plane(doc: LVDocument, obj: Node, mesh_bounds: list[np.ndarray], warnings: list[str]) -> list[Solid]:
+def _plane(doc: LVDocument, obj: Node, mesh_bounds: list[np.ndarray], warnings: list[str],
+           terrains: list[tuple[Terrain, float]]) -> list[Solid]:
     base, ident = _base(doc, obj, "3D_Physics_Base.lvclass")
     pos = doc.vector(base, "Position", where=ident)
     axis, angle = doc.rotation(base, where=ident)
@@ -150,9 +167,21 @@ def _plane(doc: LVDocument, obj: Node, mesh_bounds: list[np.ndarray], warnings: 
     tris = tris @ rot.T + np.asarray(pos)
     mesh_bounds.append(tris.reshape(-1, 3).min(axis=0)[:2])
     mesh_bounds.append(tris.reshape(-1, 3).max(axis=0)[:2])
+    if _is_terrain(tris):
+        terrain, ground, more = terrain_from_mesh(tris)
+        warnings.extend(f"{stl_path.name}: {w}" for w in more)
+        terrains.append((terrain, ground))
+        return []
     solids, more = mesh_solids(tris)
     warnings.extend(f"{stl_path.name}: {w}" for w in more)
     return list(solids)
+
+
+def _is_terrain(tris: np.ndarray) -> bool:
+    """The mesh has sloped upward facets above the floor (hills, curved ramps), not only flat tops."""
+    nz = facet_normals(tris)[:, 2]
+    zmax = tris[:, :, 2].max(axis=1)
+    return bool(((nz > SLOPED_MIN_NZ) & (nz <= FLAT_MIN_NZ) & (zmax > FLOOR_TOLERANCE)).any())
 
 
 def _robot(doc: LVDocument, obj: Node, warnings: list[str]) -> tuple[StartPose, str]:

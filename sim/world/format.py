@@ -17,6 +17,14 @@ Units: **metres** for every length and position, **degrees** for every angle (``
     - {name: Board_O1, role: ramp, position: [x, y, z], axis: [x, y, z], angle_deg: 23.26,
        size: [1.5, 4.0, 0.01]}                             # centre, rotation axis+angle, edge lengths
 
+    terrain: {file: rh.terrain.npz, origin: [0.0, 0.0], cell: 0.02, shape: [1025, 1025],
+              max_slope_deg: 20.0, digest: 0123456789abcdef}       # optional mesh terrain
+
+``terrain`` (optional) is a height field (:mod:`sim.terrain`) kept in a numpy ``.npz`` file beside the
+world file (array ``heights``, ``shape`` = rows along y × columns along x, metres); ``digest`` is the
+first 16 hex digits of the sha256 of its float64 bytes, so a stale or foreign file is refused.
+:func:`save_world` writes it as ``<world file stem>.terrain.npz``.
+
 A footprint is a simple polygon (either orientation is accepted; it is stored counter-clockwise). Box
 ``role`` is ``ramp`` (a drivable tilted board) or ``block`` (an obstacle). Solids may overlap.
 
@@ -36,12 +44,14 @@ from pathlib import Path
 from typing import Any, cast
 
 import jsonschema
+import numpy as np
 from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from shapely.geometry import Polygon
 
 from hillclimb.errors import WorldError
+from sim.terrain import Terrain, check_heights
 from sim.world.model import Box, BoxRole, Solid, StartPose, World, vector3
 
 FORMAT = "hillclimb-world/1"
@@ -90,8 +100,9 @@ def representable_angle(radians: float) -> float:
     return math.radians(exact_degrees(radians))
 
 
-def world_to_yaml(world: World) -> str:
-    """The world as YAML text, with the units header."""
+def world_to_yaml(world: World, *, terrain_file: str | None = None) -> str:
+    """The world as YAML text, with the units header; ``terrain_file`` names the terrain's ``.npz``
+    (relative to the world file, required when the world has terrain)."""
     doc = CommentedMap()
     doc["format"] = FORMAT
     doc["name"] = world.name
@@ -112,6 +123,13 @@ def world_to_yaml(world: World) -> str:
         for s in world.solids
     ]
     doc["boxes"] = [_box_map(b) for b in world.boxes]
+    if world.terrain is not None:
+        if terrain_file is None:
+            raise WorldError("a world with terrain needs the name of its .npz file", field="terrain.file")
+        t = world.terrain
+        doc["terrain"] = _flow_map(file=terrain_file, origin=_flow_seq([float(c) for c in t.origin]),
+                                   cell=float(t.cell), shape=_flow_seq(list(t.heights.shape)),
+                                   max_slope_deg=float(t.max_slope_deg), digest=t.digest)
     doc.yaml_set_start_comment(HEADER)
     yaml = YAML()
     yaml.width = 4096  # never wrap: one value per line keeps error line numbers meaningful
@@ -121,9 +139,14 @@ def world_to_yaml(world: World) -> str:
 
 
 def save_world(world: World, path: str | Path) -> None:
-    """Write ``world`` to ``path`` in the project format."""
-    text = world_to_yaml(world)
+    """Write ``world`` to ``path`` in the project format (its terrain beside it, see the module doc)."""
+    terrain_file = None
     try:
+        if world.terrain is not None:
+            terrain_file = Path(path).with_suffix("").name + ".terrain.npz"
+            with open(Path(path).with_name(terrain_file), "wb") as fh:
+                np.savez_compressed(fh, heights=world.terrain.heights)
+        text = world_to_yaml(world, terrain_file=terrain_file)
         Path(path).write_text(text, encoding="utf-8")
     except OSError as exc:
         raise WorldError(f"cannot write world file: {exc.strerror}", file=path) from None
@@ -157,6 +180,42 @@ def world_from_yaml(text: str, *, file: str | None = None) -> World:
         raise WorldError(f"world file is empty; expected a mapping with format: {FORMAT}", file=file, line=1)
     _validate(data, file)
     return _build(data, file)
+
+
+def _terrain(data: Any, file: str | None) -> Terrain | None:
+    entry = data.get("terrain")
+    if entry is None:
+        return None
+    base = Path(file).parent if file is not None else Path(".")
+    npz = base / str(entry["file"])
+    where = f"{npz}"
+    try:
+        with np.load(npz, allow_pickle=False) as archive:
+            if "heights" not in archive.files:
+                found = ", ".join(archive.files) or "none"
+                raise WorldError(f"terrain file has no array 'heights' (found: {found})", file=where,
+                                 field="heights")
+            heights = archive["heights"]
+    except WorldError:
+        raise
+    except FileNotFoundError:
+        raise _fail(f"terrain file {npz} not found", data, ["terrain", "file"], file) from None
+    except (OSError, ValueError, EOFError) as exc:
+        raise WorldError(f"not a numpy .npz terrain file ({exc})", file=where) from None
+    origin = (_num(data, ["terrain", "origin", 0], file), _num(data, ["terrain", "origin", 1], file))
+    terrain = check_heights(heights, origin=origin, cell=_num(data, ["terrain", "cell"], file),
+                            max_slope_deg=_num(data, ["terrain", "max_slope_deg"], file), file=where,
+                            field_name="heights")
+    shape = tuple(int(n) for n in entry["shape"])
+    if terrain.heights.shape != shape:
+        rows, cols = terrain.heights.shape
+        raise _fail(f"terrain file {npz.name} holds a {rows} × {cols} grid, the world file says "
+                    f"{shape[0]} × {shape[1]}", data, ["terrain", "shape"], file)
+    if terrain.digest != str(entry["digest"]):
+        raise _fail(f"terrain file {npz.name} does not match the world file (digest {terrain.digest}, "
+                    f"expected {entry['digest']}): it was changed or belongs to another world", data,
+                    ["terrain", "digest"], file)
+    return terrain
 
 
 def _flow_map(**items: Any) -> CommentedMap:
@@ -325,6 +384,7 @@ def _build(data: Any, file: str | None) -> World:
         boxes=tuple(boxes),
         source=None if data.get("source") is None else str(data["source"]),
         notes=tuple(str(n) for n in data.get("notes") or ()),
+        terrain=_terrain(data, file),
     )
 
 

@@ -19,6 +19,8 @@ from typing import Literal
 
 import numpy as np
 
+from sim.terrain import Terrain
+
 #: what a box is for: a drivable tilted board or an obstacle.
 BoxRole = Literal["ramp", "block"]
 
@@ -171,6 +173,8 @@ class World:
     boxes: tuple[Box, ...] = ()
     source: str | None = None
     notes: tuple[str, ...] = field(default=())
+    #: drivable mesh terrain (a height field, :mod:`sim.terrain`), or None: a flat floor
+    terrain: Terrain | None = None
 
     def ramps(self) -> tuple[RampFace, ...]:
         return tuple(b.top_face() for b in self.boxes if b.role == "ramp")

@@ -38,6 +38,8 @@ def draw_world(ax: Axes, world: World, *, norm: Normalize | None = None) -> Scal
             (xmin, ymin), xmax - xmin, ymax - ymin, facecolor="#f2f0eb", edgecolor="#8a8a8a", lw=1.0, zorder=0
         )
     )
+    if world.terrain is not None:
+        _draw_terrain(ax, world, mapping)
     if world.solids:
         polys = [np.asarray(s.footprint) for s in sorted(world.solids, key=lambda s: s.height)]
         heights = [s.height for s in sorted(world.solids, key=lambda s: s.height)]
@@ -212,8 +214,31 @@ def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
     )
 
 
+def _draw_terrain(ax: Axes, world: World, mapping: ScalarMappable) -> None:
+    """Mesh terrain: heights shaded, hill-shaded so slopes read, cells too steep to climb hatched dark."""
+    terrain = world.terrain
+    assert terrain is not None
+    x0, y0, x1, y1 = terrain.extent
+    rgba = mapping.to_rgba(terrain.heights)
+    gy, gx = np.gradient(terrain.heights, terrain.cell)
+    shade = 1.0 / np.sqrt(1.0 + gx * gx + gy * gy)  # cosine of the slope: flat ground unshaded
+    rgba[..., :3] *= (0.55 + 0.45 * shade)[..., None]
+    half = terrain.cell / 2
+    ax.imshow(rgba, origin="lower", extent=(x0 - half, x1 + half, y0 - half, y1 + half),
+              interpolation="nearest", zorder=0.5)
+    steep = terrain.slopes_deg() > terrain.max_slope_deg
+    if steep.any():
+        ax.contourf(np.linspace(x0 + half, x1 - half, steep.shape[1]),
+                    np.linspace(y0 + half, y1 - half, steep.shape[0]), steep.astype(float), levels=[0.5, 1.5],
+                    colors="none", hatches=["////"], zorder=0.6)
+        ax.plot([], [], color="#333333", lw=0, marker="s", mfc="none",
+                label=f"steeper than {terrain.max_slope_deg:g}° (wall / drop)")
+
+
 def _max_height(world: World) -> float:
     hs = [s.height for s in world.solids] + [float(b.corners()[:, 2].max()) for b in world.boxes]
+    if world.terrain is not None:
+        hs.append(float(world.terrain.heights.max()))
     return max(hs, default=0.0)
 
 
