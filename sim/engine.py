@@ -71,7 +71,7 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WHEEL_TRACK
 from sim.scene import R_LEN, Scene, compile_scene
 from sim.sensors import CLIFF_F, CLIFF_L, sense
-from sim.terrain import has_terrain, resolve_terrain, steep, terrain_frame, travel_factor
+from sim.terrain import has_terrain, over_drop, resolve_terrain, terrain_frame, travel_factor
 from sim.world.model import StartPose, World
 
 
@@ -187,8 +187,8 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             if change_surface(st, ramps, cfg[C_MAXSTEP]):
                 fell = True
                 break
-            if terrain and surf == 0 and steep(cfg, st[S_U], st[S_V]):
-                fell = True  # mesh terrain: centre of mass over ground too steep to stand on
+            if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):
+                fell = True  # mesh terrain: centre of mass over the face of a drop
                 break
         st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
         st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK

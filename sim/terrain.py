@@ -19,7 +19,8 @@ What the robot meets on it (the kernels below, called from hooks in :mod:`sim.en
   faces of the mesh become such slopes across one cell, so every step higher than ``cell·tan(limit)``
   is a wall from below.
 * **Drops** — seen from above the same steep ground falls away: the cliff sensors read the depth of
-  the ground below the body plane, the centre of mass over ground steeper than the limit is a fall.
+  the ground below the body plane; the centre of mass over the face of a drop (ground steeper than
+  :data:`DROP_SLOPE_DEG`) is a fall. Ground between the two limits can be driven down, not up.
 * **Wall IR** — the ray (mount 4 cm left, 45° forward-right, at ``wall_sensor_height`` above the body
   plane) is marched over the height field, so rising terrain ahead lights it as a ramp's foot does.
 
@@ -48,10 +49,16 @@ from sim.robot import BODY_RADIUS
 
 #: steepest slope the Create climbs (see the module docstring), degrees
 MAX_SLOPE_DEG = 20.0
+#: ground steeper than this under the centre of mass is the face of a drop (a fall), degrees: far
+#: steeper than anything drivable, and what a vertical step of more than one cell's width (2 cm)
+#: becomes in the height field
+DROP_SLOPE_DEG = 45.0
 #: default grid spacing of imported terrain, m (well below the 8 cm between the front cliff sensors)
 CELL = 0.02
 #: ground tilted at least this much is a hill for the referee (``on a ramp``), degrees
 HILL_TILT_DEG = 5.0
+#: heights this close to the ground level are the ground (float32 noise of the mesh), m
+GROUND_SNAP = 1e-4
 #: largest terrain grid accepted (nodes per side): 4096 × 4096 float64 = 128 MiB
 MAX_NODES = 4096
 #: points on the body rim tested against steep ground (15° apart: 4.3 cm at the rim)
@@ -59,8 +66,8 @@ RIM_POINTS = 24
 CONTACT_SLOP = 0.001
 
 # terrain block of the settings vector, offsets from C_SIZE
-T_X0, T_Y0, T_CELL, T_NX, T_NY, T_TAN, T_SENSOR, T_HILL, T_CLEAR = range(9)
-T_HEAD = 9
+T_X0, T_Y0, T_CELL, T_NX, T_NY, T_TAN, T_SENSOR, T_HILL, T_CLEAR, T_DROP = range(10)
+T_HEAD = 10
 
 _RIM_C = np.cos(np.arange(RIM_POINTS) * (2.0 * math.pi / RIM_POINTS))
 _RIM_S = np.sin(np.arange(RIM_POINTS) * (2.0 * math.pi / RIM_POINTS))
@@ -110,12 +117,14 @@ class Terrain:
         head[T_SENSOR] = wall_sensor_height
         head[T_HILL] = math.sin(math.radians(HILL_TILT_DEG)) ** 2
         head[T_CLEAR] = body_clearance
+        head[T_DROP] = math.tan(math.radians(DROP_SLOPE_DEG))
         return np.concatenate([head, self.heights.ravel()])
 
 
 def check_heights(heights: object, *, origin: tuple[float, float], cell: float, max_slope_deg: float,
                   file: str | None = None, field_name: str = "terrain") -> Terrain:
-    """Validate a loaded height grid; :class:`WorldError` names the file and field on bad input."""
+    """Validate a loaded height grid; :class:`WorldError` names the file and field on bad input (the
+    array is field ``heights`` of ``file``; ``field_name`` prefixes the scalar settings)."""
     if not (math.isfinite(cell) and cell > 0):
         raise WorldError(f"cell must be a positive number of metres, found {cell!r}", file=file,
                          field=f"{field_name}.cell")
@@ -125,15 +134,15 @@ def check_heights(heights: object, *, origin: tuple[float, float], cell: float, 
     arr = np.asarray(heights)
     if arr.ndim != 2 or min(arr.shape) < 2 or max(arr.shape) > MAX_NODES:
         raise WorldError(f"heights must be a 2-D grid of 2…{MAX_NODES} nodes per side, found shape "
-                         f"{arr.shape}", file=file, field=f"{field_name}.heights")
+                         f"{arr.shape}", file=file, field="heights")
     if not np.issubdtype(arr.dtype, np.floating) and not np.issubdtype(arr.dtype, np.integer):
         raise WorldError(f"heights must be numbers, found dtype {arr.dtype}", file=file,
-                         field=f"{field_name}.heights")
+                         field="heights")
     bad = ~np.isfinite(arr)
     if bad.any():
         j, i = (int(v) for v in np.argwhere(bad)[0])
         raise WorldError(f"heights must be finite, found {arr[j, i]} at row {j}, column {i} "
-                         f"({int(bad.sum())} such nodes)", file=file, field=f"{field_name}.heights")
+                         f"({int(bad.sum())} such nodes)", file=file, field="heights")
     return Terrain(origin=origin, cell=float(cell), heights=arr.astype(np.float64),
                    max_slope_deg=float(max_slope_deg))
 
@@ -209,7 +218,9 @@ def terrain_from_mesh(triangles: np.ndarray, *, cell: float = CELL, max_slope_de
         warnings.append(f"{int(missing.sum())} terrain node(s) under no upward facet are at the mesh's "
                         "floor z = 0")
         heights[missing] = 0.0
-    heights = np.round(heights - base, 6) + 0.0
+    heights = heights - base + 0.0
+    # the STL's float32 vertices scatter the ground by ~2e-5 m: that is the floor, exactly level
+    heights[np.abs(heights) < GROUND_SNAP] = 0.0
     cross = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
     down = cross[:, 2] < -1e-3 * np.linalg.norm(cross, axis=1)
     high = triangles[:, :, 2].min(axis=1) > base + 0.005
@@ -308,10 +319,11 @@ def travel_factor(cfg: np.ndarray, x: float, y: float, c: float, s: float) -> fl
 
 
 @njit(cache=True)
-def steep(cfg: np.ndarray, x: float, y: float) -> bool:
-    """Ground at (x, y) steeper than the slope limit (the centre of mass there falls)."""
+def over_drop(cfg: np.ndarray, x: float, y: float) -> bool:
+    """Ground at (x, y) steeper than :data:`DROP_SLOPE_DEG`: the face of a drop (the centre of mass
+    there falls)."""
     _h, gx, gy = sample(cfg, x, y)
-    t = cfg[C_SIZE + T_TAN]
+    t = cfg[C_SIZE + T_DROP]
     return gx * gx + gy * gy > t * t
 
 
@@ -358,7 +370,7 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
                                                                                   float, float]:
     """Stop a sub-step's move (x0, y0) → (x1, y1), heading (c, s) (already resolved against the
     segments) at walls, sliding along them; the same tuple as :func:`sim.contacts.resolve_xy`."""
-    if steep(cfg, x1, y1):  # the centre of mass goes over a drop: nothing holds the body (it falls)
+    if over_drop(cfg, x1, y1):  # the centre of mass goes over a drop: nothing holds the body (it falls)
         return contact, approach, nx, ny, x1, y1
     count, sx, sy = rim_contacts(cfg, x1, y1, c, s, BODY_RADIUS)
     if count == 0:

@@ -204,8 +204,7 @@ def _terrain(data: Any, file: str | None) -> Terrain | None:
         raise WorldError(f"not a numpy .npz terrain file ({exc})", file=where) from None
     origin = (_num(data, ["terrain", "origin", 0], file), _num(data, ["terrain", "origin", 1], file))
     terrain = check_heights(heights, origin=origin, cell=_num(data, ["terrain", "cell"], file),
-                            max_slope_deg=_num(data, ["terrain", "max_slope_deg"], file), file=where,
-                            field_name="heights")
+                            max_slope_deg=_num(data, ["terrain", "max_slope_deg"], file), file=where)
     shape = tuple(int(n) for n in entry["shape"])
     if terrain.heights.shape != shape:
         rows, cols = terrain.heights.shape

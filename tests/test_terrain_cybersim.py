@@ -1,0 +1,93 @@
+"""CyberSim's "Ramps and hills" imported as drivable terrain (skipped without ../shared/cybersim)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import sim.mission as mission
+from runtime.sismic_controller import SismicController
+from sim.world.cybersim import import_cybersim
+from sim.world.format import load_world_file, save_world
+from sim.world.model import StartPose, World
+
+RAMPS_AND_HILLS = "Environment - Ramps and hills.xml"
+
+
+@pytest.fixture(scope="module")
+def ramps_and_hills() -> tuple[World, list[str]]:
+    from tests.conftest import CYBERSIM_DIR
+
+    path = CYBERSIM_DIR / RAMPS_AND_HILLS
+    if not path.is_file():
+        pytest.skip(f"CyberSim reference file not found: {path}")
+    return import_cybersim(path)
+
+
+def height(world: World, x: float, y: float) -> float:
+    t = world.terrain
+    assert t is not None
+    return float(t.heights[int(round((y - t.origin[1]) / t.cell)), int(round((x - t.origin[0]) / t.cell))])
+
+
+def slope_deg(world: World, x: float, y: float) -> float:
+    t = world.terrain
+    assert t is not None
+    j, i = int(round((y - t.origin[1]) / t.cell)), int(round((x - t.origin[0]) / t.cell))
+    return float(t.slopes_deg()[j, i])
+
+
+def test_the_playground_becomes_terrain_not_prisms(ramps_and_hills: tuple[World, list[str]]) -> None:
+    world, warnings = ramps_and_hills
+    t = world.terrain
+    assert t is not None
+    assert world.solids == () and world.boxes == ()
+    assert t.heights.shape == (1025, 1025) and t.cell == 0.02
+    assert world.arena == (0.0, 0.0, 20.48, 20.48)
+    assert not any("not drivable" in w for w in warnings)
+    assert any("downward facet(s) above the ground" in w for w in warnings)
+    # the ground of the mesh (z = 0.2368 m, the largest flat area) is the floor; the curved ramp's
+    # top end is 2.43 m in the mesh
+    assert height(world, 3.0, 3.0) == 0.0
+    assert float(t.heights.max()) == pytest.approx(2.4317611 - 0.236837, abs=1e-4)
+    assert float(t.heights.min()) > -0.01
+    # the straight ramp north of the platform: 10.8° from the floor at y ≈ 14.4 up to 0.40 m
+    assert slope_deg(world, 11.0, 13.0) == pytest.approx(10.8, abs=0.3)
+    assert height(world, 11.0, 11.5) == pytest.approx(0.397, abs=0.002)
+    # the curved ramp from the floor (5.3, 7.0) up to the platform rises at about 7.7°
+    assert 6.0 < slope_deg(world, 7.0, 9.3) < 8.5
+    # the steep-sided hills and the perimeter wall are walls (steeper than the 20° limit)
+    assert slope_deg(world, 3.9, 12.2) > 45.0
+    steep = t.slopes_deg() > t.max_slope_deg
+    assert 0.05 < steep.mean() < 0.2
+
+
+def test_the_imported_world_round_trips(ramps_and_hills: tuple[World, list[str]], tmp_path: Path) -> None:
+    world, _ = ramps_and_hills
+    save_world(world, tmp_path / "rh.yaml")
+    assert load_world_file(tmp_path / "rh.yaml") == world
+
+
+def test_the_thesis_controller_drives_up_the_ramp(ramps_and_hills: tuple[World, list[str]]) -> None:
+    # Start 0.9 m north of the foot of the 10.8° ramp, facing it (the file's own start, (3, 3), leads
+    # the robot up the 7.7° curved ramp and off its side: see the README). The search machine's Drive
+    # goes straight up the slope: its IR sees the slope only weakly (the body pitches onto it), so
+    # Test for Hill is not entered here; the robot reaches the 0.40 m landing on top.
+    world = replace(ramps_and_hills[0], start=StartPose(11.2, 15.3, math.radians(-90.0)))
+    result = mission.run_missions(world, SismicController(1), seeds=[0], max_time=100.0, record=True)[0]
+    assert result.trace is not None
+    z = result.trace.pose[:, 2]
+    assert z.max() > 0.15
+    assert z.max() == pytest.approx(0.397, abs=0.002)
+    assert result.outcome == "timeout" and result.collisions == 0
+    assert set(result.trace.states()) == {"Resuming", "Drive"}
+    # on the slope the accelerometer reads its tilt: ax² + ay² = sin²(10.8°)
+    rec = result.trace.inputs
+    on_slope = (z > 0.05) & (z < 0.3)
+    tilt2 = rec["accelX"][on_slope] ** 2 + rec["accelY"][on_slope] ** 2
+    assert np.allclose(tilt2, math.sin(math.radians(10.8)) ** 2, rtol=0.03)
+    assert not rec["cliffFrontLeft"][on_slope].any()
