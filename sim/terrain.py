@@ -441,7 +441,7 @@ def ray(cfg: np.ndarray, pose: np.ndarray, max_range: float) -> float:
     dx = (pose[1, 0] - pose[2, 0]) * r
     dy = (pose[1, 1] - pose[2, 1]) * r
     dz = (pose[1, 2] - pose[2, 2]) * r
-    step = 0.5 * cfg[b + T_CELL]
+    step = cfg[b + T_CELL]  # one cell per step; the crossing is interpolated linearly below
     prev = oz - sample(cfg, ox, oy)[0]
     t = 0.0
     while t < max_range:

@@ -53,8 +53,8 @@ def mesh_solids(triangles: np.ndarray, *, prefix: str = "") -> tuple[tuple[Solid
     if sloped_up.any():
         warnings.append(
             f"the STL scene has {int(sloped_up.sum())} sloped upward facet(s); they are modelled "
-            "as vertical prisms up to their highest point (not drivable) — use a "
-            "3D_Physics_Box for a ramp"
+            "as vertical prisms up to their highest point (not drivable; the CyberSim importer "
+            "turns such meshes into terrain, sim.terrain)"
         )
     heights = np.where(flat_up, zmean, zmax)
     chosen = (flat_up | sloped_up) & (heights > FLOOR_TOLERANCE)
