@@ -44,7 +44,7 @@ import numpy as np
 from numba import njit
 
 from hillclimb.errors import WorldError
-from sim.config import C_SIZE
+from sim.config import C_SIZE, C_WDROP
 from sim.robot import BODY_RADIUS
 
 #: steepest slope the Create climbs (see the module docstring), degrees
@@ -343,9 +343,9 @@ def _rim_hit(cfg: np.ndarray, px: float, py: float, reach: float, k: int, zc: fl
 
 @njit(cache=True)
 def body_plane(cfg: np.ndarray, px: float, py: float, c: float, s: float) -> tuple[float, float, float]:
-    """The body plane of :func:`support` (contacts hanging more than the clearance do not tilt it) as
-    centre height and world gradient (dz/dx, dz/dy)."""
-    z, a, b = support(cfg, px, py, c, s, cfg[C_SIZE + T_CLEAR])
+    """The body plane of :func:`support` (the pose's: contacts hanging more than ``wheel_drop_depth``
+    do not tilt it) as centre height and world gradient (dz/dx, dz/dy)."""
+    z, a, b = support(cfg, px, py, c, s, cfg[C_WDROP])
     return z, a * c - b * s, a * s + b * c
 
 

@@ -8,6 +8,8 @@ A world is a floor inside an arena rectangle, static **solids** (vertical prisms
 floor: walls, blocks — what an STL scene holds), and oriented **boxes** (CyberSim ``3D_Physics_Box``
 objects). A box with ``role: ramp`` is a tilted board whose top face can be driven on; a box with
 ``role: block`` is an obstacle (lying on the floor, or on a ramp).
+A world may also carry drivable mesh **terrain** (:class:`~sim.terrain.Terrain`, a height field):
+then the floor is that ground instead of the plane z = 0.
 """
 
 from __future__ import annotations
