@@ -8,6 +8,8 @@ A world is a floor inside an arena rectangle, static **solids** (vertical prisms
 floor: walls, blocks — what an STL scene holds), and oriented **boxes** (CyberSim ``3D_Physics_Box``
 objects). A box with ``role: ramp`` is a tilted board whose top face can be driven on; a box with
 ``role: block`` is an obstacle (lying on the floor, or on a ramp).
+A world may also carry drivable mesh **terrain** (:class:`~sim.terrain.Terrain`, a height field):
+then the floor is that ground instead of the plane z = 0.
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+
+from sim.terrain import Terrain
 
 #: what a box is for: a drivable tilted board or an obstacle.
 BoxRole = Literal["ramp", "block"]
@@ -171,6 +175,8 @@ class World:
     boxes: tuple[Box, ...] = ()
     source: str | None = None
     notes: tuple[str, ...] = field(default=())
+    #: drivable mesh terrain (a height field, :mod:`sim.terrain`), or None: a flat floor
+    terrain: Terrain | None = None
 
     def ramps(self) -> tuple[RampFace, ...]:
         return tuple(b.top_face() for b in self.boxes if b.role == "ramp")
