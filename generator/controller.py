@@ -83,15 +83,15 @@ def _kernel_entries(path: Path) -> tuple[Any, Any]:
 @njit(cache=True)
 def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
                 right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
-                segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray,
-                noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int, row_step: int,
-                ticks: int) -> tuple[int, int, int]:
+                segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
+                faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray,
+                tick0: int, row_step: int, ticks: int) -> tuple[int, int, int]:
     """``ticks`` control periods of ``hc_step_batch`` then the simulator (see Simulator.step_many);
     like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls)."""
     running = 0
     for k in range(ticks):
         step(cs, rec_p, mask_p, out_p, n)
-        running = advance(states, active, left, right, phases, segs, bounds, ramps, cfg, faults, noise,
+        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, faults, noise,
                           row0 + k * row_step, rec, presses, tick0 + k)
         if running == 0:
             return k + 1, 0, 0
@@ -103,7 +103,7 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
                  n: int, raw: np.ndarray, frames: np.ndarray, moves: np.ndarray, bools: np.ndarray,
                  bits: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
                  states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
-                 ramps: np.ndarray, cfg: np.ndarray,
+                 index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
                  faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray,
                  tick0: int, row_step: int, ticks: int) -> tuple[int, int, int]:
     """As :func:`_batch_loop` through Open Interface frames and ``hc_stream_step_batch``; stops before
@@ -114,7 +114,7 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
         code = step(cs, rec_p, frames_p, mask_p, out_p, status_p, n)
         if code != 0:
             return k, running, code
-        running = advance(states, active, left, right, phases, segs, bounds, ramps, cfg, faults, noise,
+        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, faults, noise,
                           row0 + k * row_step, rec, presses, tick0 + k)
         if running == 0:
             return k + 1, 0, 0

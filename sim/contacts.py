@@ -18,6 +18,7 @@ from numba import njit
 
 from sim.robot import BODY_RADIUS
 from sim.scene import ONE_SIDED
+from sim.spatial import G_HEAD, G_NX, G_NY, G_START, GUARD, disc_slot, near_parallel, ray_cells
 
 #: distance within which a contact persists, m
 CONTACT_SLOP = 0.001
@@ -47,30 +48,48 @@ def closest_k(px: float, py: float, segs: np.ndarray, k: int) -> tuple[float, fl
 
 
 @njit(cache=True)
-def resolve(state_xy: np.ndarray, segs: np.ndarray, lo: int, hi: int, mx: float, my: float) -> tuple[
-        bool, float, float, float]:
+def resolve(state_xy: np.ndarray, segs: np.ndarray, lo: int, hi: int, mx: float, my: float,
+            index: np.ndarray, g: int) -> tuple[bool, float, float, float]:
     """Push the disc at ``state_xy`` (2,) out of the segments ``lo:hi`` (all ``COLLIDE``); a second
     pass when the first pushed (corners). See :func:`resolve_xy`.
 
     :param mx: the sub-step's motion vector (before resolution), to get the approach speed.
     :returns: (in contact, approach distance along the deepest normal, normal x, normal y).
     """
-    contact, best, nbx, nby, px, py = resolve_xy(state_xy[0], state_xy[1], segs, lo, hi, mx, my)
+    contact, best, nbx, nby, px, py = resolve_xy(state_xy[0], state_xy[1], segs, lo, hi, mx, my, index, g)
     state_xy[0], state_xy[1] = px, py
     return contact, best, nbx, nby
 
 
 @njit(cache=True)
-def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: float, my: float) -> tuple[
-        bool, float, float, float, float, float]:
+def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: float, my: float,
+               index: np.ndarray, g: int) -> tuple[bool, float, float, float, float, float]:
     """:func:`resolve` on the scalar centre (``px``, ``py``), without an array (no allocation per
-    sub-step); also returns the resolved centre."""
+    sub-step); also returns the resolved centre. ``index``, ``g``: the spatial index and grid of
+    ``segs[lo:hi]`` (:mod:`sim.spatial`; the same result as visiting every row)."""
+    a, b, listed = disc_slot(index, g, px, py, BODY_RADIUS + CONTACT_SLOP)
+    if listed:
+        contact, best, nbx, nby, qx, qy, kept = _push_out(px, py, segs, a, b, True, index, mx, my)
+        if kept:
+            return contact, best, nbx, nby, qx, qy
+    contact, best, nbx, nby, qx, qy, kept = _push_out(px, py, segs, lo, hi, False, index, mx, my)
+    return contact, best, nbx, nby, qx, qy
+
+
+@njit(cache=True)
+def _push_out(px: float, py: float, segs: np.ndarray, a: int, b: int, listed: bool, index: np.ndarray,
+              mx: float, my: float) -> tuple[bool, float, float, float, float, float, bool]:
+    """The push-out of :func:`resolve_xy` over rows ``a:b`` (or the rows listed at ``index[a:b]``);
+    the last value is False when a listed pass moved the centre more than ``GUARD`` (the cell's list
+    may then miss a segment: the caller starts again over every row)."""
     contact = False
     best, nbx, nby = 0.0, 0.0, 0.0
     reach = BODY_RADIUS + CONTACT_SLOP
+    x0, y0 = px, py
     for _ in range(2):
         pushed = False
-        for k in range(lo, hi):
+        for j in range(a, b):
+            k = int(index[j]) if listed else j
             # cheap rejection by the segment's bounding box
             if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
                     or py - reach > segs[k, 14]):
@@ -86,20 +105,24 @@ def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: flo
                     nx, ny = -segs[k, 9] / ln, segs[k, 8] / ln
                 px = cx + nx * BODY_RADIUS
                 py = cy + ny * BODY_RADIUS
+                if listed and (abs(px - x0) > GUARD or abs(py - y0) > GUARD):
+                    return contact, best, nbx, nby, px, py, False
                 pushed = True
                 approach = -(mx * nx + my * ny)
                 if approach > best:
                     best, nbx, nby = approach, nx, ny
         if not pushed:
             break
-    return contact, best, nbx, nby, px, py
+    return contact, best, nbx, nby, px, py, True
 
 
 @njit(cache=True)
-def clear_of(px: float, py: float, segs: np.ndarray, lo: int, hi: int) -> bool:
+def clear_of(px: float, py: float, segs: np.ndarray, lo: int, hi: int, index: np.ndarray, g: int) -> bool:
     """Whether the body disc at (px, py) overlaps none of the ``COLLIDE`` segments ``lo:hi`` (a
     contact exactly at the radius, as :func:`resolve_xy` leaves it, counts as clear)."""
-    for k in range(lo, hi):
+    a, b, listed = disc_slot(index, g, px, py, BODY_RADIUS)
+    for j in range(a, b):
+        k = int(index[j]) if listed else j
         if (px + BODY_RADIUS < segs[k, 11] or px - BODY_RADIUS > segs[k, 12] or py + BODY_RADIUS < segs[k, 13]
                 or py - BODY_RADIUS > segs[k, 14]):
             continue
@@ -118,8 +141,66 @@ RAY_CULL_DEN = 1e-6
 
 @njit(cache=True)
 def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: int, hi: int,
+             max_range: float, index: np.ndarray, g: int) -> float:
+    """Distance along the unit ray (o, d) to the nearest segment of ``lo:hi`` (all ``IR``), or ``inf``.
+    Walks the cells of grid ``g`` of the spatial index the ray crosses (:mod:`sim.spatial`), the
+    same result as :func:`ray_scan` over every row; a ray nearly parallel to a segment scans."""
+    if hi <= lo:
+        return math.inf
+    if near_parallel(index, g, dx, dy):
+        return ray_scan(ox, oy, dx, dy, segs, lo, hi, max_range)
+    t0, t1, i, j, si, sj, tx, ty, ddx, ddy = ray_cells(index, g, ox, oy, dx, dy, max_range)
+    best = math.inf
+    if t0 > t1:
+        return best  # the ray misses the grid, which covers every segment's box with a margin
+    h = 1 + g * G_HEAD
+    nx, ny = int(index[h + G_NX]), int(index[h + G_NY])
+    starts = int(index[h + G_START])
+    while True:
+        c = starts + j * nx + i
+        for q in range(int(index[c]), int(index[c + 1])):
+            t = _ray_hit(ox, oy, dx, dy, segs, int(index[q]), max_range)
+            if t < best:
+                best = t
+        t_exit = min(tx, ty)
+        # every hit nearer than best lies in a cell crossed so far; past the ray's end nothing counts
+        if best < t_exit or t_exit >= t1:
+            return best
+        if tx < ty:
+            i += si
+            tx += ddx
+            if i < 0 or i >= nx:
+                return best
+        else:
+            j += sj
+            ty += ddy
+            if j < 0 or j >= ny:
+                return best
+
+
+@njit(cache=True)
+def _ray_hit(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, k: int, max_range: float) -> float:
+    """The ray's distance to row ``k`` (the tests of :func:`ray_scan`), or ``inf``."""
+    if segs[k, 5] >= ONE_SIDED and dx * segs[k, 6] + dy * segs[k, 7] >= 0:
+        return math.inf
+    ex, ey = segs[k, 8], segs[k, 9]
+    den = dx * ey - dy * ex
+    if abs(den) < 1e-12:
+        return math.inf
+    wx, wy = segs[k, 1] - ox, segs[k, 2] - oy
+    t = (wx * ey - wy * ex) / den
+    if t < 0.0 or t > max_range:
+        return math.inf
+    s = (wx * dy - wy * dx) / den
+    if 0.0 <= s <= 1.0:
+        return t
+    return math.inf
+
+
+@njit(cache=True)
+def ray_scan(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: int, hi: int,
              max_range: float) -> float:
-    """Distance along the unit ray (o, d) to the nearest segment of ``lo:hi`` (all ``IR``), or ``inf``."""
+    """:func:`ray_cast` visiting every row of ``lo:hi`` (each culled by its bounding box)."""
     best = math.inf
     # box of the ray's reach min(best, max_range), widened by the margin; shrinks with each hit
     reach = max_range
@@ -151,7 +232,7 @@ def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: i
 
 @njit(cache=True)
 def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: int, hi: int,
-               both_cone: float, behind_range: float) -> tuple[bool, bool, bool]:
+               both_cone: float, behind_range: float, index: np.ndarray, g: int) -> tuple[bool, bool, bool]:
     """Bumpers from the contact directions (front half only; both within ``both_cone`` of straight
     ahead), and whether an obstacle is within ``behind_range`` of the rear half (thesis 4.4).
     Segments ``lo:hi`` are all ``COLLIDE``."""
@@ -159,7 +240,9 @@ def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: i
     right = False
     behind = False
     reach = BODY_RADIUS + max(BUMP_SLOP, behind_range)
-    for k in range(lo, hi):
+    a, b, listed = disc_slot(index, g, px, py, reach)
+    for j in range(a, b):
+        k = int(index[j]) if listed else j
         if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
                 or py - reach > segs[k, 14]):
             continue

@@ -26,7 +26,7 @@ from numba import njit
 
 from hillclimb.errors import SimulationError
 from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP, SimConfig
-from sim.contacts import resolve_xy
+from sim.contacts import CONTACT_SLOP, resolve_xy
 from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
 from sim.kinematics import (
@@ -68,9 +68,10 @@ from sim.kinematics import (
     wheel_travel,
 )
 from sim.referee import RUNNING, judge_motion, judge_phase
-from sim.robot import WHEEL_TRACK
+from sim.robot import BODY_RADIUS, WHEEL_TRACK
 from sim.scene import R_LEN, Scene, compile_scene
 from sim.sensors import CLIFF_F, CLIFF_L, WHEEL_F, WHEEL_L, drop_depth, sense
+from sim.spatial import build_index
 from sim.terrain import (
     body_plane,
     has_terrain,
@@ -98,11 +99,11 @@ def wheels_on_ground(st: np.ndarray, ramps: np.ndarray, cfg: np.ndarray) -> tupl
     is at most ``wheel_drop_depth`` down (the wheel's suspension travel; beyond it the wheel-drop
     switch fires, :mod:`sim.sensors`)."""
     surf = int(st[S_SURF])
+    if surf == 0 and not has_terrain(cfg):
+        return True, True, True
     c, s = math.cos(st[S_H]), math.sin(st[S_H])
     u, v, limit = st[S_U], st[S_V], cfg[C_WDROP]
     if surf == 0:
-        if not has_terrain(cfg):
-            return True, True, True
         # mesh terrain: the same depth below the body plane the wheel-drop switches read (sim.sensors)
         zc, gx, gy = body_plane(cfg, u, v, c, s)
         dl = _terrain_drop(cfg, u, v, c, s, zc, gx, gy, 0)
@@ -124,9 +125,9 @@ def _held(presses: np.ndarray, tick: int, button: int) -> int:
 
 
 @njit(cache=True)
-def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray,
-                 cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
-                 presses: np.ndarray, tick: int) -> tuple[float, float]:
+def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+                 ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray,
+                 i: int, presses: np.ndarray, tick: int) -> tuple[float, float]:
     """3-D pose, odometry report and sensors for the inputs of ``tick``; returns the cosine and
     sine of the heading (computed once per tick)."""
     c, s = frame(st, ramps, pose)
@@ -142,28 +143,30 @@ def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.
     st[S_NETD] += abs(dd)
     rec[i]["distance"] = int(max(-32768.0, min(32767.0, dd)))
     rec[i]["angle"] = int(max(-32768.0, min(32767.0, da)))
-    sense(st, pose, segs, bounds, ramps, cfg, faults, noise, rec, i, _held(presses, tick, 0),
+    sense(st, pose, segs, bounds, index, ramps, cfg, faults, noise, rec, i, _held(presses, tick, 0),
           _held(presses, tick, 1), c, s)
     return c, s
 
 
 @njit(cache=True)
-def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
-               faults: np.ndarray, noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray) -> None:
+def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray,
+               cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, row: int, rec: np.ndarray,
+               presses: np.ndarray) -> None:
     """Sensors of tick 0 for every robot (state rows already hold the start poses on the floor; a
     start inside a ramp footprint is placed on that ramp)."""
     pose = np.zeros((4, 3))
     for i in range(states.shape[0]):
         st = states[i]
-        change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2])
-        _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses, 0)
+        change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index)
+        _finish_tick(st, pose, segs, bounds, index, ramps, cfg, faults, noise[i, row], rec, i, presses, 0)
         st[S_ANCX], st[S_ANCY], st[S_ANCZ], st[S_ANCT] = st[S_X], st[S_Y], st[S_Z], 0.0
 
 
 @njit(cache=True)
 def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
-            segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray,
-            noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray, tick: int) -> int:
+            segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
+            faults: np.ndarray, noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray,
+            tick: int) -> int:
     """One control period for every running robot, after the controller's step on the inputs of
     ``tick``; fills the inputs of ``tick + 1``. Returns how many robots are still running."""
     pose = np.zeros((4, 3))
@@ -212,7 +215,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 kt = travel_factor(cfg, x0, y0, ch, sh)
                 mx, my = mx * kt, my * kt
             contact, approach, nx, ny, x1, y1 = resolve_xy(x0 + mx, y0 + my, segs, bounds[surf, 0],
-                                                           bounds[surf, 2], mx, my)
+                                                           bounds[surf, 2], mx, my, index, 2 * surf)
             if terrain and surf == 0:  # mesh terrain: steep rising ground is a wall (sim.terrain)
                 contact, approach, nx, ny, x1, y1 = resolve_terrain(cfg, x0, y0, x1, y1, ch, sh, contact,
                                                                     approach, nx, ny)
@@ -234,7 +237,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 st[S_IMPL] = a * (-nx * s + ny * c)
             # a contact starts with a push into the obstacle and lasts while within the slop
             st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
-            if change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2]):
+            if change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
                 fell = True
                 break
             if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):
@@ -243,7 +246,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
         st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
         st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
         st[S_ACCF] = (st[S_VLIN] - v_before) / dt
-        c, s = _finish_tick(st, pose, segs, bounds, ramps, cfg, faults, noise[i, row], rec, i, presses,
+        c, s = _finish_tick(st, pose, segs, bounds, index, ramps, cfg, faults, noise[i, row], rec, i, presses,
                             tick + 1)
         if st[S_IMPT] > 0.0:
             st[S_IMPT] -= dt  # the window spans at least one sample (it was shown just now)
@@ -287,6 +290,9 @@ class Simulator:
         if len(poses) != self.n:
             raise SimulationError(f"expected {self.n} start poses, got {len(poses)}", field="start_poses")
         self.scene: Scene = compile_scene(world, self.config)
+        # spatial index of the segments (sim.spatial), for the largest reach of a disc test
+        self.index = build_index(self.scene.segments, self.scene.seg_bounds,
+                                 BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range))
         self.max_ticks = int(math.ceil(max_time / self.config.dt - 1e-9))
         self.cfg = self.config.kernel_array(max_ticks=self.max_ticks)
         if world.terrain is not None:  # mesh terrain rides after the settings (sim.terrain)
@@ -305,8 +311,8 @@ class Simulator:
         self.inputs = empty_inputs(self.n)
         self.tick = 0
         self.running = self.n
-        initialize(self.state, self.scene.segments, self.scene.seg_bounds, self.scene.ramps, self.cfg,
-                   self.fault_array, self.noise.block, self.noise.take(), self.inputs, self.presses)
+        initialize(self.state, self.scene.segments, self.scene.seg_bounds, self.index, self.scene.ramps,
+                   self.cfg, self.fault_array, self.noise.block, self.noise.take(), self.inputs, self.presses)
 
     @property
     def time(self) -> float:
@@ -316,8 +322,9 @@ class Simulator:
         """Advance one control period with the wheel commands and phases the controller gave for the
         current inputs; returns how many robots are still running."""
         self.running = advance(self.state, self.active, left, right, phases, self.scene.segments,
-                               self.scene.seg_bounds, self.scene.ramps, self.cfg, self.fault_array,
-                               self.noise.block, self.noise.take(), self.inputs, self.presses, self.tick)
+                               self.scene.seg_bounds, self.index, self.scene.ramps, self.cfg,
+                               self.fault_array, self.noise.block, self.noise.take(), self.inputs,
+                               self.presses, self.tick)
         self.tick += 1
         return self.running
 
@@ -336,7 +343,8 @@ class Simulator:
         # a clean profile reads row 0 forever; 256 ticks per call keep progress reports coming
         ticks, row_step = (BLOCK - row0, 1) if noise.enabled else (BLOCK, 0)
         done, running, code = loop(*controller_args, self.state, self.active, self.scene.segments,
-                                   self.scene.seg_bounds, self.scene.ramps, self.cfg, self.fault_array,
+                                   self.scene.seg_bounds, self.index, self.scene.ramps, self.cfg,
+                                   self.fault_array,
                                    noise.block, row0, self.inputs, self.presses, self.tick, row_step, ticks)
         if noise.enabled:
             noise.row = row0 + done

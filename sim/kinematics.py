@@ -113,7 +113,8 @@ def entry_u(ramp: np.ndarray, v: float) -> float:
 
 
 @njit(cache=True)
-def floor_clear(state: np.ndarray, ramps: np.ndarray, segs: np.ndarray, lo: int, hi: int) -> bool:
+def floor_clear(state: np.ndarray, ramps: np.ndarray, segs: np.ndarray, lo: int, hi: int,
+                index: np.ndarray) -> bool:
     """Whether a ramp robot's body, placed on the floor below its centre, overlaps no floor wall
     (``segs[lo:hi]``, the floor's ``COLLIDE`` rows), or is a body radius below the face's low end."""
     ramp = ramps[int(state[S_SURF]) - 1]
@@ -122,12 +123,12 @@ def floor_clear(state: np.ndarray, ramps: np.ndarray, segs: np.ndarray, lo: int,
         return True
     x = ramp[R_ORIGIN] + u * ramp[R_EU] + v * ramp[R_EV]
     y = ramp[R_ORIGIN + 1] + u * ramp[R_EU + 1] + v * ramp[R_EV + 1]
-    return clear_of(x, y, segs, lo, hi)
+    return clear_of(x, y, segs, lo, hi, index, 0)
 
 
 @njit(cache=True)
 def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: np.ndarray, lo: int,
-                   hi: int) -> bool:
+                   hi: int, index: np.ndarray) -> bool:
     """Apply floor↔ramp transitions (``segs[lo:hi]``: the floor's ``COLLIDE`` rows, see
     :func:`floor_clear`); returns True when the centre is over a drop (the robot fell)."""
     surf = int(state[S_SURF])
@@ -144,12 +145,12 @@ def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: 
     ramp = ramps[surf - 1]
     u, v = state[S_U], state[S_V]
     if u < entry_u(ramp, v):
-        if floor_clear(state, ramps, segs, lo, hi):
+        if floor_clear(state, ramps, segs, lo, hi, index):
             to_floor(state, ramps)
         return False
     if u > ramp[R_LEN] or v < 0.0 or v > ramp[R_WID]:
         if plane_height(ramp, u, v) > max_step:
             return True  # centre of mass over the edge: the robot falls off (SPEC §2 "fell")
-        if floor_clear(state, ramps, segs, lo, hi):
+        if floor_clear(state, ramps, segs, lo, hi, index):
             to_floor(state, ramps)
     return False

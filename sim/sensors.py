@@ -92,8 +92,8 @@ def wall_signal(gap: float) -> int:
 
 
 @njit(cache=True)
-def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray,
-          cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
+def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+          ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
           play: int, advance: int, c: float, s: float) -> None:
     """Fill ``rec[i]`` from robot state row ``state`` and its 3-D frame ``pose`` (see ``frame``);
     ``c``, ``s``: cosine and sine of the heading (from ``frame``)."""
@@ -103,7 +103,8 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     # wall IR: mount 4 cm left of centre, ray 45° forward-right
     ox, oy = px - s * 0.04, py + c * 0.04
     dx, dy = (c + s) * 0.7071067811865476, (s - c) * 0.7071067811865476
-    t = ray_cast(ox, oy, dx, dy, segs, bounds[surf, 1], bounds[surf, 3], WALL_SENSOR_RANGE)
+    t = ray_cast(ox, oy, dx, dy, segs, bounds[surf, 1], bounds[surf, 3], WALL_SENSOR_RANGE, index,
+                 2 * surf + 1)
     terrain = has_terrain(cfg) and surf == 0  # mesh terrain under the robot (sim.terrain)
     if terrain:
         t = min(t, terrain_ray(cfg, pose, WALL_SENSOR_RANGE))
@@ -115,7 +116,7 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     r["wall"] = 1 if signal > cfg[C_WTHR] else 0
     # bumpers
     left, right, behind = touch_scan(px, py, c, s, segs, bounds[surf, 0], bounds[surf, 2], cfg[C_BOTH],
-                                     faults[F_BUMPR])
+                                     faults[F_BUMPR], index, 2 * surf)
     if terrain:
         t_left, t_right = terrain_bumps(cfg, px, py, c, s, cfg[C_BOTH])
         left, right = left or t_left, right or t_right
