@@ -1,0 +1,63 @@
+"""The spatial index (sim.spatial) gives exactly the results of visiting every segment."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from sim.config import SimConfig
+from sim.contacts import ray_cast, ray_scan, resolve_xy, touch_scan
+from sim.robot import BODY_RADIUS, WALL_SENSOR_RANGE
+from sim.scene import compile_scene
+from sim.spatial import build_index, near_parallel
+from sim.world.builtin import load_world
+from sim.world.generate import generate_world
+
+WORLDS = [("nhc1", lambda: load_world("nhc1")), ("nhc3", lambda: load_world("nhc3")),
+          ("generated-3", lambda: generate_world(seed=3))]
+
+
+@pytest.mark.parametrize(("name", "make"), WORLDS, ids=[n for n, _ in WORLDS])
+def test_grid_queries_equal_full_scans(name: str, make: object) -> None:
+    world = make()  # type: ignore[operator]
+    scene = compile_scene(world, SimConfig())
+    segs, bounds = scene.segments, scene.seg_bounds
+    index = build_index(segs, bounds, BODY_RADIUS + 0.05)
+    scan = build_index(segs, bounds, -1.0)  # margin below any reach: every disc test visits every row
+    rng = np.random.default_rng(7)
+    x0, y0, x1, y1 = world.arena
+    directions = [math.atan2(float(s[9]), float(s[8])) for s in segs]  # exactly parallel rays too
+    hits = pushes = 0
+    for surf in range(bounds.shape[0]):
+        lo, ir_lo, coll_hi, hi = (int(v) for v in bounds[surf])
+        box = segs[lo:hi] if hi > lo else segs
+        bx0, bx1 = float(box[:, 11].min()) - 1.0, float(box[:, 12].max()) + 1.0
+        by0, by1 = float(box[:, 13].min()) - 1.0, float(box[:, 14].max()) + 1.0
+        if surf == 0:
+            bx0, bx1, by0, by1 = x0 - 0.5, x1 + 0.5, y0 - 0.5, y1 + 0.5
+        for k in range(2000):
+            px, py = rng.uniform(bx0, bx1), rng.uniform(by0, by1)
+            h = directions[k % len(directions)] if k % 5 == 0 else rng.uniform(-math.pi, math.pi)
+            dx, dy = math.cos(h), math.sin(h)
+            t = ray_scan(px, py, dx, dy, segs, ir_lo, hi, WALL_SENSOR_RANGE)
+            assert ray_cast(px, py, dx, dy, segs, ir_lo, hi, WALL_SENSOR_RANGE, index, 2 * surf + 1) == t, \
+                (surf, px, py, h)
+            mx, my = 0.01 * dx, 0.01 * dy
+            pushed = resolve_xy(px, py, segs, lo, coll_hi, mx, my, scan, 2 * surf)
+            assert resolve_xy(px, py, segs, lo, coll_hi, mx, my, index, 2 * surf) == pushed
+            hits += t < math.inf
+            pushes += pushed[1] > 0
+            assert touch_scan(px, py, dx, dy, segs, lo, coll_hi, 0.3, 0.05, index, 2 * surf) == \
+                touch_scan(px, py, dx, dy, segs, lo, coll_hi, 0.3, 0.05, scan, 2 * surf)
+    assert hits > 1000 and pushes > 50  # the queries met walls, often
+
+
+def test_nearly_parallel_rays_fall_back_to_the_scan() -> None:
+    scene = compile_scene(load_world("nhc1"), SimConfig())
+    index = build_index(scene.segments, scene.seg_bounds, BODY_RADIUS)
+    e = scene.segments[int(scene.seg_bounds[0, 1])]
+    n = math.hypot(float(e[8]), float(e[9]))
+    assert near_parallel(index, 1, float(e[8]) / n, float(e[9]) / n)
+    assert near_parallel(index, 1, -float(e[8]) / n, -float(e[9]) / n)  # the opposite direction too
