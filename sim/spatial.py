@@ -63,11 +63,11 @@ def _grid(segs: np.ndarray, rows: range, margin: float, cell: float) -> tuple[li
     # cells whose square overlaps the box widened by the margin and SLACK (against rounding in the
     # cell arithmetic: a superset only adds segments the exact tests reject)
     wide = margin + SLACK
-    for k in rows:
-        i0 = max(0, int(math.floor((segs[k, _XMIN] - wide - x0) / cell)))
-        i1 = min(nx - 1, int(math.floor((segs[k, _XMAX] + wide - x0) / cell)))
-        j0 = max(0, int(math.floor((segs[k, _YMIN] - wide - y0) / cell)))
-        j1 = min(ny - 1, int(math.floor((segs[k, _YMAX] + wide - y0) / cell)))
+    i0s = np.clip(np.floor((box[:, _XMIN] - wide - x0) / cell).astype(np.int64), 0, nx - 1).tolist()
+    i1s = np.clip(np.floor((box[:, _XMAX] + wide - x0) / cell).astype(np.int64), 0, nx - 1).tolist()
+    j0s = np.clip(np.floor((box[:, _YMIN] - wide - y0) / cell).astype(np.int64), 0, ny - 1).tolist()
+    j1s = np.clip(np.floor((box[:, _YMAX] + wide - y0) / cell).astype(np.int64), 0, ny - 1).tolist()
+    for k, i0, i1, j0, j1 in zip(rows, i0s, i1s, j0s, j1s, strict=True):
         for j in range(j0, j1 + 1):
             for i in range(i0, i1 + 1):
                 cells[j * nx + i].append(k)
@@ -82,7 +82,7 @@ def _directions(segs: np.ndarray, rows: range) -> tuple[float, list[float]]:
     e = segs[rows.start:rows.stop, _EX:_EY + 1]
     shortest = float(np.hypot(e[:, 0], e[:, 1]).min())
     window = 2.0 if shortest <= _PARALLEL else math.asin(_PARALLEL / shortest) * 1.01 + 1e-12
-    return window, sorted(pseudo_angle(float(x), float(y)) for x, y in e)
+    return window, sorted(pseudo_angle(x, y) for x, y in e.tolist())
 
 
 def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.ndarray:
@@ -117,7 +117,7 @@ def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.n
             out.append(float(item))
     for grid in all_cells:
         for rows_of_cell in grid:
-            out.extend(float(k) for k in rows_of_cell)
+            out.extend(rows_of_cell)
     index = np.asarray(out, dtype=np.float64)
     assert len(index) == item
     return index

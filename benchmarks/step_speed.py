@@ -1,0 +1,112 @@
+"""The three speed figures of issue 9 ("Speed of the step"), per core (CPU seconds of this process):
+
+1. batched simulator + C controller in NHC1 (``--robots`` robots, thesis faults, ``--time`` s) —
+   goal ≥ 5 M robot-ticks/s per core;
+2. generated worlds, one robot each (thesis faults, cap ``--cap`` s), C controller — goal ≥ 2 M
+   robot-ticks/s per core; each world is its own batch of one robot (what the sweep executor does);
+3. one C mission in NHC1 vs the same sismic mission (same process, same seed, ``--mission-time`` s;
+   their results are checked equal) — goal ≥ 150×.
+
+``--baseline DIR`` runs the same measurements again in a subprocess on another checkout (e.g. the code
+before an optimization), so both sets of figures come from the same load on a shared machine.
+
+Run: ``python benchmarks/step_speed.py [--worlds 1000] [--baseline /path/to/old/checkout]``. Figures are
+printed, never asserted; compilation is excluded (warm-up runs first).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def figures(args: argparse.Namespace) -> dict[str, Any]:
+    from sim.controllers import create_controller
+    from sim.mission import run_missions
+    from sim.world.builtin import load_world
+    from sim.world.generate import generate_world
+
+    nhc1 = load_world("nhc1")
+    run_missions(nhc1, create_controller("c", n=2), seeds=[1, 2], faults="thesis", max_time=5.0)  # warm-up
+    out: dict[str, Any] = {}
+    t0 = time.process_time()
+    res = run_missions(nhc1, create_controller("c", n=args.robots), seeds=list(range(args.robots)),
+                       faults="thesis", max_time=args.time)
+    cpu = time.process_time() - t0
+    out["batch"] = (sum(r.ticks for r in res), cpu)
+    ticks, cpu = 0, 0.0
+    for seed in range(args.worlds):
+        world = generate_world(seed=seed)
+        t0 = time.process_time()
+        (r,) = run_missions(world, create_controller("c", n=1), seeds=[seed], faults="thesis",
+                            max_time=args.cap)
+        cpu += time.process_time() - t0
+        ticks += r.ticks
+    out["generated"] = (ticks, cpu)
+    t0 = time.process_time()
+    (c,) = run_missions(nhc1, create_controller("c", n=1), seeds=[3], faults="thesis",
+                        max_time=args.mission_time)
+    c_cpu = time.process_time() - t0
+    t0 = time.process_time()
+    (s,) = run_missions(nhc1, create_controller("sismic", n=1), seeds=[3], faults="thesis",
+                        max_time=args.mission_time)
+    s_cpu = time.process_time() - t0
+    same = (c.outcome, c.ticks, c.collisions, c.distance) == (s.outcome, s.ticks, s.collisions, s.distance)
+    out["mission"] = (c.ticks, c_cpu, s_cpu, same)
+    return out
+
+
+def report(label: str, f: dict[str, Any], args: argparse.Namespace) -> None:
+    ticks, cpu = f["batch"]
+    print(f"[{label}] 1. NHC1, {args.robots} robots, C, thesis faults, {args.time:g} s: "
+          f"{ticks / cpu / 1e6:.2f} M robot-ticks/s per core (goal ≥ 5)")
+    ticks, cpu = f["generated"]
+    print(f"[{label}] 2. {args.worlds} generated worlds, 1 robot each, C, thesis faults, cap {args.cap:g} s: "
+          f"{ticks / cpu / 1e6:.2f} M robot-ticks/s per core (goal ≥ 2)")
+    ticks, c_cpu, s_cpu, same = f["mission"]
+    print(f"[{label}] 3. one NHC1 mission ({ticks} ticks): C {c_cpu:.3f} s, sismic {s_cpu:.2f} s CPU: "
+          f"C {s_cpu / c_cpu:.0f}× faster (goal ≥ 150); same result: {same}")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robots", type=int, default=256)
+    ap.add_argument("--time", type=float, default=300.0)
+    ap.add_argument("--worlds", type=int, default=50)
+    ap.add_argument("--cap", type=float, default=7200.0)
+    ap.add_argument("--mission-time", type=float, default=600.0)
+    ap.add_argument("--baseline", type=Path, help="another checkout to measure in the same run")
+    ap.add_argument("--json", action="store_true", help=argparse.SUPPRESS)  # the baseline's output
+    args = ap.parse_args()
+    if args.json:
+        print(json.dumps(figures(args)))
+        return 0
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    mine = figures(args)
+    report("this tree", mine, args)
+    if args.baseline:
+        cmd = [sys.executable, str(Path(__file__).resolve()), "--json", "--robots", str(args.robots),
+               "--time", str(args.time), "--worlds", str(args.worlds), "--cap", str(args.cap),
+               "--mission-time", str(args.mission_time)]
+        env = {**os.environ, "PYTHONPATH": str(args.baseline.resolve())}
+        done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False, cwd=args.baseline)
+        if done.returncode != 0:
+            print(f"baseline failed: {done.stderr.strip()[-500:]}")
+            return 1
+        old = json.loads(done.stdout.strip().splitlines()[-1])
+        report("baseline", old, args)
+        for key, name in (("batch", "NHC1 batch"), ("generated", "generated worlds")):
+            print(f"speed-up {name}: {(mine[key][0] / mine[key][1]) / (old[key][0] / old[key][1]):.2f}×")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
