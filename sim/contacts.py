@@ -147,7 +147,7 @@ def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: i
     same result as :func:`ray_scan` over every row; a ray nearly parallel to a segment scans."""
     if hi <= lo:
         return math.inf
-    if near_parallel(index, g, dx, dy):
+    if index[1 + g * G_HEAD + G_NX] == 0 or near_parallel(index, g, dx, dy):  # no grid, or parallel
         return ray_scan(ox, oy, dx, dy, segs, lo, hi, max_range)
     t0, t1, i, j, si, sj, tx, ty, ddx, ddy = ray_cells(index, g, ox, oy, dx, dy, max_range)
     best = math.inf

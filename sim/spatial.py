@@ -34,6 +34,9 @@ from numba import njit
 CELL = 0.25
 #: cell side of the ray's grids, m (a 4 m ray crosses a few of them)
 RAY_CELL = 0.5
+#: fewer rows than this are scanned, not indexed: the scan of a few dozen boxes is as fast as a cell
+#: walk (measured: generated worlds have ~40 floor rows and ran 9 % slower indexed, NHC1's 81 faster)
+MIN_ROWS = 48
 #: widening of every listed box beyond the margin, m (far above the rounding of the cell arithmetic)
 SLACK = 1e-6
 #: how far a pushed body may move from the point its cell was looked up for, m
@@ -51,8 +54,8 @@ BODY, RAY = 0, 1
 
 
 def _grid(segs: np.ndarray, rows: range, margin: float, cell: float) -> tuple[list[float], list[list[int]]]:
-    """Header (start offsets still 0) and per-cell row lists of one grid."""
-    if len(rows) == 0:
+    """Header (start offsets still 0) and per-cell row lists of one grid (none below MIN_ROWS rows)."""
+    if len(rows) < MIN_ROWS:
         return [0.0, 0.0, 1.0 / cell, 0, 0, 0, margin, cell, rows.start, rows.stop, 0.0, 0], []
     box = segs[rows.start:rows.stop]
     x0 = float(box[:, _XMIN].min()) - margin
