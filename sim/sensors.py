@@ -58,6 +58,10 @@ from sim.kinematics import (
 )
 from sim.robot import GRAVITY, WALL_SENSOR_RANGE, wall_ray_body_exit
 from sim.scene import R_LEN, R_WID
+from sim.terrain import bumps as terrain_bumps
+from sim.terrain import depth as terrain_depth
+from sim.terrain import has_terrain
+from sim.terrain import ray as terrain_ray
 
 IR_K = 0.075
 RAY_EXIT = wall_ray_body_exit()
@@ -88,8 +92,8 @@ def wall_signal(gap: float) -> int:
 
 
 @njit(cache=True)
-def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, ramps: np.ndarray,
-          cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
+def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+          ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
           play: int, advance: int, c: float, s: float) -> None:
     """Fill ``rec[i]`` from robot state row ``state`` and its 3-D frame ``pose`` (see ``frame``);
     ``c``, ``s``: cosine and sine of the heading (from ``frame``)."""
@@ -99,7 +103,11 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     # wall IR: mount 4 cm left of centre, ray 45° forward-right
     ox, oy = px - s * 0.04, py + c * 0.04
     dx, dy = (c + s) * 0.7071067811865476, (s - c) * 0.7071067811865476
-    t = ray_cast(ox, oy, dx, dy, segs, bounds[surf, 1], bounds[surf, 3], WALL_SENSOR_RANGE)
+    t = ray_cast(ox, oy, dx, dy, segs, bounds[surf, 1], bounds[surf, 3], WALL_SENSOR_RANGE, index,
+                 2 * surf + 1)
+    terrain = has_terrain(cfg) and surf == 0  # mesh terrain under the robot (sim.terrain)
+    if terrain:
+        t = min(t, terrain_ray(cfg, pose, WALL_SENSOR_RANGE))
     signal = 0
     if t <= WALL_SENSOR_RANGE:
         gap = (t - RAY_EXIT) * math.exp(faults[F_WALL] * noise[3])
@@ -108,7 +116,10 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     r["wall"] = 1 if signal > cfg[C_WTHR] else 0
     # bumpers
     left, right, behind = touch_scan(px, py, c, s, segs, bounds[surf, 0], bounds[surf, 2], cfg[C_BOTH],
-                                     faults[F_BUMPR])
+                                     faults[F_BUMPR], index, 2 * surf)
+    if terrain:
+        t_left, t_right = terrain_bumps(cfg, px, py, c, s, cfg[C_BOTH])
+        left, right = left or t_left, right or t_right
     if behind and noise[4] < faults[F_BUMP]:
         if noise[5] < 0.5:
             left = True
@@ -119,7 +130,8 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     # cliff sensors and wheel drops
     for k in range(4):
         fk, lk = CLIFF_F[k], CLIFF_L[k]
-        d = drop_depth(surf, ramps, px + c * fk - s * lk, py + s * fk + c * lk)
+        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
+        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
         sig = int(math.floor(1500.0 * max(0.0, 1.0 - max(0.0, d) / 0.05) + 0.5))
         flag = 1 if d > cfg[C_CLIFF] else 0
         if k == 0:
@@ -133,7 +145,8 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     missed = noise[6] < faults[F_WDROP]
     for k in range(3):
         fk, lk = WHEEL_F[k], WHEEL_L[k]
-        d = drop_depth(surf, ramps, px + c * fk - s * lk, py + s * fk + c * lk)
+        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
+        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
         flag = 1 if d > cfg[C_WDROP] and not missed else 0
         if k == 0:
             r["wheeldropLeft"] = flag

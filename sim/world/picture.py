@@ -53,8 +53,11 @@ _DEFAULT_EVENT = {"marker": "*", "color": "#ff7f0e", "ms": 12, "mec": "black", "
 
 
 def ramp_scale(world: World) -> ScalarMappable:
-    """The colour scale of ramp surfaces: floor level to the highest ramp top edge."""
+    """The colour scale of drivable ground (ramp surfaces and mesh terrain): floor level to the highest
+    ramp top edge or terrain height."""
     top = max((face.top_height for face in world.ramps()), default=0.0)
+    if world.terrain is not None:
+        top = max(top, float(world.terrain.heights.max()))
     return ScalarMappable(norm=Normalize(vmin=0.0, vmax=max(0.05, top)), cmap=RAMP_CMAP)
 
 
@@ -72,6 +75,8 @@ def draw_world(
             (xmin, ymin), xmax - xmin, ymax - ymin, facecolor="#f2f0eb", edgecolor="#8a8a8a", lw=1.0, zorder=0
         )
     )
+    if world.terrain is not None:
+        _draw_terrain(ax, world, ramp_mapping)  # drivable ground: the ramps' scale
     if world.solids:
         polys = [np.asarray(s.footprint) for s in sorted(world.solids, key=lambda s: s.height)]
         heights = [s.height for s in sorted(world.solids, key=lambda s: s.height)]
@@ -224,8 +229,9 @@ def world_figure(
         frameon=False,
     )
     fig.colorbar(mapping, ax=ax, shrink=0.7, pad=0.01, label="wall / block height (m)")
-    if world.ramps():
-        fig.colorbar(ramps, ax=ax, shrink=0.7, pad=0.01, label="ramp surface height (m)")
+    if world.ramps() or world.terrain is not None:
+        label = "ramp surface height (m)" if world.terrain is None else "ramp / terrain height (m)"
+        fig.colorbar(ramps, ax=ax, shrink=0.7, pad=0.01, label=label)
     # a figure title: constrained layout keeps room for it (an axes title over an equal-aspect axes
     # beside two colour bars was clipped at the top edge)
     fig.suptitle(title if title is not None else world.name)
@@ -335,8 +341,29 @@ def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
     )
 
 
+def _draw_terrain(ax: Axes, world: World, mapping: ScalarMappable) -> None:
+    """Mesh terrain: heights shaded, hill-shaded so slopes read, cells too steep to climb hatched dark."""
+    terrain = world.terrain
+    assert terrain is not None
+    x0, y0, x1, y1 = terrain.extent
+    rgba = mapping.to_rgba(terrain.heights)
+    gy, gx = np.gradient(terrain.heights, terrain.cell)
+    shade = 1.0 / np.sqrt(1.0 + gx * gx + gy * gy)  # cosine of the slope: flat ground unshaded
+    rgba[..., :3] *= (0.55 + 0.45 * shade)[..., None]
+    half = terrain.cell / 2
+    ax.imshow(rgba, origin="lower", extent=(x0 - half, x1 + half, y0 - half, y1 + half),
+              interpolation="nearest", zorder=0.5)
+    steep = terrain.slopes_deg() > terrain.max_slope_deg
+    if steep.any():
+        ax.contourf(np.linspace(x0 + half, x1 - half, steep.shape[1]),
+                    np.linspace(y0 + half, y1 - half, steep.shape[0]), steep.astype(float), levels=[0.5, 1.5],
+                    colors="none", hatches=["////"], zorder=0.6)
+        ax.plot([], [], color="#333333", lw=0, marker="s", mfc="none",
+                label=f"steeper than {terrain.max_slope_deg:g}° (wall / drop)")
+
+
 def _max_height(world: World) -> float:
-    # walls and blocks only: ramps have their own scale (ramp_scale)
+    # walls and blocks only: ramps and terrain have their own scale (ramp_scale)
     hs = [s.height for s in world.solids] + [float(b.corners()[:, 2].max()) for b in world.blocks()]
     return max(hs, default=0.0)
 
