@@ -203,13 +203,10 @@ def _attempt(
     name: str,
     source: str,
 ) -> World | None:
-    solids = _walls(width, depth)
-    interior = box(WALL_THICKNESS, WALL_THICKNESS, width - WALL_THICKNESS, depth - WALL_THICKNESS)
-    placed = _ramp(rng, interior.buffer(-0.05), width, depth, slope_deg)
-    if placed is None:
+    room = _room_and_ramp(rng, width, depth, slope_deg)
+    if room is None:
         return None
-    board, keep_clear = placed
-    ramp = Box("ramp-1", board.position, board.axis, board.angle, board.size, "ramp")
+    solids, interior, ramp, keep_clear = room
     boxes = [ramp]
     with_box = bool(rng.random() < 0.5) if box_on_ramp is None else box_on_ramp
     if with_box:
@@ -230,6 +227,21 @@ def _attempt(
                 taken.append(rect)
                 break
     return _finish(rng, interior, solids, boxes, name, source, (width, depth), ())
+
+
+def _room_and_ramp(
+    rng: np.random.Generator, width: float, depth: float, slope_deg: tuple[float, float]
+) -> tuple[list[Solid], Polygon, Box, Polygon] | None:
+    """The perimeter walls, the room's interior, the ramp ``ramp-1`` and the floor around it that must
+    stay clear (approach and drop); ``None`` when no ramp fits."""
+    solids = _walls(width, depth)
+    interior = box(WALL_THICKNESS, WALL_THICKNESS, width - WALL_THICKNESS, depth - WALL_THICKNESS)
+    placed = _ramp(rng, interior.buffer(-0.05), width, depth, slope_deg)
+    if placed is None:
+        return None
+    board, keep_clear = placed
+    ramp = Box("ramp-1", board.position, board.axis, board.angle, board.size, "ramp")
+    return solids, interior, ramp, keep_clear
 
 
 def _box_on(ramp: Box, rng: np.random.Generator) -> Box:
@@ -299,13 +311,10 @@ def _family_attempt(
 ) -> World | None:
     width = round(float(rng.uniform(*kind.room)), 2)
     depth = round(float(rng.uniform(*kind.room)), 2)
-    solids = _walls(width, depth)
-    interior = box(WALL_THICKNESS, WALL_THICKNESS, width - WALL_THICKNESS, depth - WALL_THICKNESS)
-    placed = _ramp(rng, interior.buffer(-0.05), width, depth, slope_deg)
-    if placed is None:
+    room = _room_and_ramp(rng, width, depth, slope_deg)
+    if room is None:
         return None
-    board, keep_clear = placed
-    ramp = Box("ramp-1", board.position, board.axis, board.angle, board.size, "ramp")
+    solids, interior, ramp, keep_clear = room
     boxes = [ramp]
     n_boxes = int(rng.integers(kind.boxes_on_ramp[0], kind.boxes_on_ramp[1] + 1))
     on_ramp: list[Polygon] = []
