@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -247,18 +248,22 @@ def _line_of(node: Any, path: list[str | int]) -> int | None:
     return line
 
 
-def load_spec(name_or_path: str | Path) -> ExperimentSpec:
-    """Load and validate a spec file, or a built-in spec by name (``thesis-4.1``).
+def read_spec_document(
+    name_or_path: str | Path, *, folder: Path, schema: Mapping[str, Any], what: str
+) -> tuple[Path, Any]:
+    """The YAML file ``name_or_path`` (or the built-in ``folder/NAME.yaml``) read with its line marks and
+    validated against ``schema``; returns its path and its ruamel tree. Shared by sweep and tune specs.
 
+    :param what: what the file is, for the message when there is none (``spec``, ``tune spec``).
     :raises ExperimentError: naming file, line and field of the first problem.
     """
     path = Path(name_or_path)
     if not path.is_file():
-        builtin = SPECS_DIR / f"{name_or_path}.yaml"
+        builtin = folder / f"{name_or_path}.yaml"
         if not builtin.is_file():
+            names = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
             raise ExperimentError(
-                f"no such spec file or built-in spec (built-in: {', '.join(builtin_specs())})",
-                file=str(name_or_path),
+                f"no such {what} file or built-in {what} (built-in: {names})", file=str(name_or_path)
             )
         path = builtin
     try:
@@ -273,7 +278,7 @@ def load_spec(name_or_path: str | Path) -> ExperimentSpec:
     if not isinstance(data, dict):
         raise ExperimentError("expected a mapping at the top level", file=path, line=1)
     errors = sorted(
-        jsonschema.Draft202012Validator(SCHEMA).iter_errors(data), key=lambda e: list(e.absolute_path)
+        jsonschema.Draft202012Validator(schema).iter_errors(data), key=lambda e: list(e.absolute_path)
     )
     if errors:
         err = errors[0]
@@ -281,6 +286,15 @@ def load_spec(name_or_path: str | Path) -> ExperimentSpec:
         dotted = ".".join(str(p) for p in where) or "(top level)"
         message = err.message if err.validator != "oneOf" else f"{err.instance!r} is not a valid entry"
         raise ExperimentError(message, file=path, line=_line_of(data, where) or 1, field=dotted)
+    return path, data
+
+
+def load_spec(name_or_path: str | Path) -> ExperimentSpec:
+    """Load and validate a spec file, or a built-in spec by name (``thesis-4.1``).
+
+    :raises ExperimentError: naming file, line and field of the first problem.
+    """
+    path, data = read_spec_document(name_or_path, folder=SPECS_DIR, schema=SCHEMA, what="spec")
     return _build(json.loads(json.dumps(data)), data, path)
 
 

@@ -27,12 +27,16 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-import jsonschema
-from ruamel.yaml import YAML
-from ruamel.yaml.error import YAMLError
-
 from hillclimb.errors import ExperimentError
-from hillclimb.experiments.spec import SCHEMA, ExperimentSpec, Setting, _build, _line_of, make_setting
+from hillclimb.experiments.spec import (
+    SCHEMA,
+    ExperimentSpec,
+    Setting,
+    _build,
+    _line_of,
+    make_setting,
+    read_spec_document,
+)
 from hillclimb.experiments.statistics import RunRecord, SettingSummary, summarise
 from hillclimb.experiments.store import ResultStore
 
@@ -124,30 +128,7 @@ def load_tune_spec(name_or_path: str | Path) -> TuneSpec:
 
     :raises ExperimentError: naming file, line and field of the first problem.
     """
-    path = Path(name_or_path)
-    if not path.is_file():
-        path = TUNES_DIR / f"{name_or_path}.yaml"
-        if not path.is_file():
-            raise ExperimentError(f"no such tune spec file or built-in tune spec (built-in: "
-                                  f"{', '.join(builtin_tunes())})", file=str(name_or_path))
-    try:
-        marks = YAML(typ="rt").load(path.read_text())
-    except YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise ExperimentError(f"not valid YAML: {getattr(exc, 'problem', exc)}", file=path,
-                              line=mark.line + 1 if mark else None) from None
-    except OSError as exc:
-        raise ExperimentError(f"cannot read: {exc.strerror}", file=path) from None
-    if not isinstance(marks, dict):
-        raise ExperimentError("expected a mapping at the top level", file=path, line=1)
-    errors = sorted(jsonschema.Draft202012Validator(TUNE_SCHEMA).iter_errors(marks),
-                    key=lambda e: list(e.absolute_path))
-    if errors:
-        err = errors[0]
-        where = list(err.absolute_path)
-        message = err.message if err.validator != "oneOf" else f"{err.instance!r} is not a valid entry"
-        raise ExperimentError(message, file=path, line=_line_of(marks, where) or 1,
-                              field=".".join(map(str, where)) or "(top level)")
+    path, marks = read_spec_document(name_or_path, folder=TUNES_DIR, schema=TUNE_SCHEMA, what="tune spec")
     data: dict[str, Any] = json.loads(json.dumps(marks))
     name = str(data.get("name", path.stem))
     keys = ("controller", "faults", "start_jitter", "max_time", "batch")
