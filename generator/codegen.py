@@ -49,7 +49,7 @@ EVENT_QUEUE_SIZE = 16
 #: events one macro step can send to the outbox; more set HC_CORE_OUTBOX_FULL (the callback sees all).
 OUTBOX_SIZE = 16
 #: conventional state names of the referee's phases (chart convention 6).
-CLIMB_STATE, DONE_STATE = "Climb", "Done"
+CLIMB_STATE, DONE_STATE, SEARCH_STATE = "Climb", "Done", "Search"
 _KINDS = {
     "basic": "HC_BASIC",
     "compound": "HC_COMPOUND",
@@ -257,6 +257,7 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
         right=variables[1]["member"],
         climb=enum.get(CLIMB_STATE),
         done=enum.get(DONE_STATE),
+        search=enum.get(SEARCH_STATE),
         has_history=any(s.is_history for s in model.states.values()),
         has_deep_history=any(s.kind == "deep_history" for s in model.states.values()),
     )

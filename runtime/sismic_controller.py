@@ -104,13 +104,16 @@ class SismicController:
     :param period_s: control period, s (sismic's clock advances by it each step, for ``after``/``idle``).
     :param climb_state: state whose activity means the climb phase (chart convention 6).
     :param done_state: state whose activity means the done phase.
+    :param search_state: state whose activity (after a climb) means the search phase again: a
+        controller may leave a dead end (a decoy ramp, issue 11 item 3) and search on; while neither is
+        active (paused) the phase stays what it was.
     :raises ChartError: the chart is malformed or lacks a navigation parameter it needs.
     :raises ParameterError: a bad override.
     """
 
     def __init__(self, n: int, *, chart: Path | str | None = None, params: Mapping[str, str] | None = None,
                  contracts: bool = False, seed: int = 0, period_s: float = 0.015,
-                 climb_state: str = "Climb", done_state: str = "Done") -> None:
+                 climb_state: str = "Climb", done_state: str = "Done", search_state: str = "Search") -> None:
         self.n = int(n)
         self.seed = seed
         self.params = dict(params or {})
@@ -120,7 +123,7 @@ class SismicController:
         self.sources: dict[str, str] = {}
         self.statechart = to_sismic(self.model, sources=self.sources)
         self._labels = transition_labels(self.model, self.statechart)  # trace labels, with ordinals
-        self._climb, self._done = climb_state, done_state
+        self._climb, self._done, self._search = climb_state, done_state, search_state
         self._fields = [f for f in INPUTS_DTYPE.names or () if f in self.model.inputs_used]
         zeros = dict.fromkeys(INPUTS_DTYPE.names or (), 0)
         #: robot → description of the contract it violated (issue 12 item 4); that robot is not stepped
@@ -242,6 +245,8 @@ class SismicController:
             self._phase[i] = PHASE_DONE
         elif self._climb in config and self._phase[i] < PHASE_CLIMB:
             self._phase[i] = PHASE_CLIMB
+        elif self._search in config and self._climb not in config and self._phase[i] == PHASE_CLIMB:
+            self._phase[i] = PHASE_SEARCH  # back from the climb machine (a dead end): searching again
 
     def context(self, i: int) -> Mapping[str, Any]:
         """Robot ``i``'s sismic context (variables, parameters, last inputs) for inspection."""

@@ -244,10 +244,12 @@ def done_after_top(t: TraceView) -> list[Violation]:
 
 @_property
 def phases_in_order(t: TraceView) -> list[Violation]:
-    """Phases never go back (search → climb → done), and a climb state means the climb phase or later."""
+    """Phases go search → climb → done, and a climb state means the climb phase or later. The one way
+    back is climb → search, out of the climb machine (a dead end left behind, chart convention 6)."""
     out = []
     for k in range(t.n):
-        if k and t.phase[k] < t.phase[k - 1]:
+        back_to_search = t.phase[k] == 0 and t.phase[k - 1] == 1 and t.states[k] not in CLIMB_STATES
+        if k and t.phase[k] < t.phase[k - 1] and not back_to_search:
             out.append(t.v("phases_in_order", k, f"phase went back from {t.phase[k - 1]} to {t.phase[k]}"))
         if t.states[k] in CLIMB_STATES and t.phase[k] < 1:
             out.append(t.v("phases_in_order", k, "climb state in the search phase"))

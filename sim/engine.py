@@ -181,7 +181,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
         if st[S_OUT] != RUNNING:
             active[i] = False
             continue
-        judge_phase(st, int(phases[i]), tick, cfg)
+        judge_phase(st, ramps, int(phases[i]), tick, cfg)
         if st[S_OUT] != RUNNING:
             active[i] = False
             continue

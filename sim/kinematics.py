@@ -35,7 +35,9 @@ S_IMPT, S_IMPF, S_IMPL, S_CONTACT, S_COLL, S_DIST = range(9, 15)
 S_ODD, S_ODA, S_REPD, S_REPA, S_NETD = range(15, 20)
 S_ONRAMP, S_TOP, S_CLIMBT, S_OUT, S_ENDT, S_ANCX, S_ANCY, S_ANCZ, S_ANCT, S_FALSE = range(20, 30)
 S_X, S_Y, S_Z, S_WH, S_TICK = range(30, 35)
-S_SIZE = 35
+# referee: the controller's phase at the last step; the ramp (1 + r, 0 none) last driven in the climb phase
+S_PHASE, S_CLIMBR = range(35, 37)
+S_SIZE = 37
 
 
 @njit(cache=True)

@@ -1,20 +1,30 @@
 """The referee: classifies each run's outcome from the simulated robot, not from the controller
 (SPEC §2).
 
+A world has one **hill** ramp; any other ramp is a **decoy** (a dead end, issue 11 item 3,
+:mod:`sim.world.model`). Only the hill's top counts. The phase is the controller's *current* one: a
+controller may leave the climb machine and search again (chart convention 6, e.g. after a dead end), and
+every entry into the climb phase is judged as the first was.
+
 Outcomes:
 
-* ``success`` — the robot reached the top edge of a ramp (a front cliff sensor over the top-edge
-  drop, or its centre within ``top_zone`` of the top edge), came back down to the floor, and the
-  controller is in PHASE_DONE;
-* ``false_hill`` — the controller entered PHASE_CLIMB while the robot was not on a ramp, or reached
-  PHASE_DONE without ever having been on one (the run ends at once when ``end_on_false_hill``);
-* ``climb_failed`` (**extension**) — the climb began on a ramp and the robot left the ramp without
-  having reached its top (the moment it happens), or PHASE_DONE after being on a ramp with the top never
-  reached or not back on the floor (the thesis's ``*`` results: hill found, climb failed); the top only
-  counts once the climb phase has begun;
+* ``success`` — the robot reached the top edge of the hill (a front cliff sensor over the top-edge
+  drop, or its centre within ``top_zone`` of the top edge) in the climb phase, came back down to the
+  floor, and the controller is in PHASE_DONE;
+* ``false_hill`` — the controller entered PHASE_CLIMB while the robot was not on a ramp (any ramp: a
+  decoy is a real slope), or reached PHASE_DONE without ever having been on one (the run ends at once
+  when ``end_on_false_hill``);
+* ``climb_failed`` (**extension**) — the robot left the hill, in the climb phase, without having reached
+  its top (the moment it happens), or PHASE_DONE after being on a ramp with the hill's top never reached
+  or not back on the floor, the last ramp of the climb being the hill (the thesis's ``*`` results: hill
+  found, climb failed). Leaving a *decoy* in the climb phase is not a failure: the robot is back on the
+  floor and may search again;
+* ``wrong_hill`` (**extension**) — PHASE_DONE with the hill's top never reached while the last ramp
+  driven in the climb phase was a decoy: the controller took a dead end for the hill (whether or not it
+  reached the decoy's top);
 * ``fell`` — the centre of mass went over a drop, i.e. out of the support polygon (the wheels and
   caster on ground plus the drop edge the body rests on when a wheel hangs, see :mod:`sim.engine`;
-  ends the run);
+  ends the run), off any ramp's side or top;
 * ``stuck`` — less than ``stuck_distance`` of net motion during ``stuck_time``;
 * ``timeout`` — the time cap was reached;
 * ``error`` — the controller raised.
@@ -36,12 +46,14 @@ from sim.kinematics import (
     S_ANCX,
     S_ANCY,
     S_ANCZ,
+    S_CLIMBR,
     S_CLIMBT,
     S_ENDT,
     S_FALSE,
     S_H,
     S_ONRAMP,
     S_OUT,
+    S_PHASE,
     S_SURF,
     S_TOP,
     S_U,
@@ -50,11 +62,12 @@ from sim.kinematics import (
     S_Y,
     S_Z,
 )
-from sim.scene import R_LEN
+from sim.scene import R_HILL, R_LEN
 from sim.terrain import has_terrain, on_hill
 
-RUNNING, SUCCESS, FALSE_HILL, FELL, TIMEOUT, STUCK, ERROR, CLIMB_FAILED = range(8)
-OUTCOMES = ("running", "success", "false_hill", "fell", "timeout", "stuck", "error", "climb_failed")
+RUNNING, SUCCESS, FALSE_HILL, FELL, TIMEOUT, STUCK, ERROR, CLIMB_FAILED, WRONG_HILL = range(9)
+OUTCOMES = ("running", "success", "false_hill", "fell", "timeout", "stuck", "error", "climb_failed",
+            "wrong_hill")
 
 
 @njit(cache=True)
@@ -64,20 +77,29 @@ def end(state: np.ndarray, outcome: int, tick: int) -> None:
 
 
 @njit(cache=True)
-def judge_phase(state: np.ndarray, phase: int, tick: int, cfg: np.ndarray) -> None:
+def judge_phase(state: np.ndarray, ramps: np.ndarray, phase: int, tick: int, cfg: np.ndarray) -> None:
     """Read the controller's phase after its step at ``tick`` (the robot has not moved yet)."""
-    if phase >= PHASE_CLIMB and state[S_CLIMBT] < 0:
-        state[S_CLIMBT] = tick
+    previous = state[S_PHASE]
+    state[S_PHASE] = phase
+    if phase >= PHASE_CLIMB and previous < PHASE_CLIMB:
+        # a climb begins: the first one (search time), or again after a search (a decoy left behind)
+        if state[S_CLIMBT] < 0:
+            state[S_CLIMBT] = tick
+        if int(state[S_SURF]) > 0:
+            state[S_CLIMBR] = state[S_SURF]
         if int(state[S_SURF]) == 0 and not _terrain_hill(state, cfg):
             state[S_FALSE] = 1.0  # climb entered on flat ground (thesis 4.3's false hill)
             if cfg[C_ENDFALSE] > 0:
                 end(state, FALSE_HILL, tick)
                 return
     if phase == PHASE_DONE:
+        last = int(state[S_CLIMBR])
         if state[S_FALSE] > 0 or state[S_ONRAMP] == 0:
             end(state, FALSE_HILL, tick)
         elif state[S_TOP] > 0 and int(state[S_SURF]) == 0 and state[S_Z] <= cfg[C_MAXSTEP]:
             end(state, SUCCESS, tick)
+        elif state[S_TOP] == 0 and last > 0 and ramps[last - 1][R_HILL] == 0:
+            end(state, WRONG_HILL, tick)  # done after a decoy: a dead end taken for the hill
         else:
             end(state, CLIMB_FAILED, tick)
 
@@ -90,9 +112,13 @@ def judge_motion(state: np.ndarray, ramps: np.ndarray, front_over_top: bool, fel
     if fell:
         end(state, FELL, tick)
         return
-    climbing = state[S_CLIMBT] >= 0
-    # the top counts only in the climb phase (issue 9 item 4: a search could drive up to it)
-    if climbing and surf > 0 and (front_over_top or ramps[surf - 1][R_LEN] - state[S_U] < cfg[C_TOPZ]):
+    climbing = state[S_PHASE] >= PHASE_CLIMB
+    if climbing and surf > 0:
+        state[S_CLIMBR] = surf
+    # the top counts only in the climb phase (issue 9 item 4: a search could drive up to it), and only
+    # the hill's (a decoy's top is a dead end, issue 11 item 3)
+    if climbing and surf > 0 and ramps[surf - 1][R_HILL] > 0 \
+            and (front_over_top or ramps[surf - 1][R_LEN] - state[S_U] < cfg[C_TOPZ]):
         state[S_TOP] = 1.0
     on_board = surf > 0
     if surf == 0 and has_terrain(cfg):  # mesh terrain: tilted ground is a hill, a drop ahead its top
@@ -102,9 +128,11 @@ def judge_motion(state: np.ndarray, ramps: np.ndarray, front_over_top: bool, fel
         if climbing and front_over_top and state[S_ONRAMP] > 0:
             state[S_TOP] = 1.0
             on_board = True  # the top edge of a hill is on it, whatever its tilt there
-    if climbing and not on_board and state[S_FALSE] == 0 and state[S_TOP] == 0:
-        # a climb that began on a ramp (or a terrain hill) left it without having reached the top
-        # (SPEC §2)
+    left = int(state[S_CLIMBR])
+    on_hill_last = left == 0 or ramps[left - 1][R_HILL] > 0  # 0: terrain, where every slope is the hill
+    if climbing and not on_board and on_hill_last and state[S_FALSE] == 0 and state[S_TOP] == 0:
+        # a climb that began on the hill (or a terrain hill) left it without having reached the top
+        # (SPEC §2); leaving a decoy is not a failure: back on the floor, the search may go on
         end(state, CLIMB_FAILED, tick)
         return
     dx, dy, dz = state[S_X] - state[S_ANCX], state[S_Y] - state[S_ANCY], state[S_Z] - state[S_ANCZ]

@@ -21,8 +21,9 @@ Flags: :data:`COLLIDE` (blocks the body), :data:`IR` (seen by the wall sensor), 
 
 ``ramps`` (R, :data:`RAMP_COLS`): origin, e_u, e_v, normal, length, width, u_entry (at v = 0: where
 the surface emerges from the floor), the inverse of the xy part of ``[e_u e_v]`` (floor point -> face
-u, v), whether the low end can be driven onto (step ≤ ``max_step``), and du/dv of the low end (a board
-tilted across meets the floor along a line that is not square to the slope).
+u, v), whether the low end can be driven onto (step ≤ ``max_step``), du/dv of the low end (a board
+tilted across meets the floor along a line that is not square to the slope), and whether the ramp is the
+world's hill (1) or a decoy (0): only the hill's top counts for the referee (issue 11 item 3).
 """
 
 from __future__ import annotations
@@ -32,18 +33,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hillclimb.errors import WorldError
 from sim.config import SimConfig
 from sim.robot import BODY_RADIUS
-from sim.world.model import Box, RampFace, World
+from sim.world.model import Box, RampFace, World, hill_problem
 
 COLLIDE = 1
 IR = 2
 ONE_SIDED = 4
 SEG_COLS = 15
-RAMP_COLS = 21
+RAMP_COLS = 22
 # ramp columns
 R_ORIGIN, R_EU, R_EV, R_N, R_LEN, R_WID, R_UENTRY, R_INV, R_ENTER = 0, 3, 6, 9, 12, 13, 14, 15, 19
-R_USLOPE = 20
+R_USLOPE, R_HILL = 20, 21
 
 
 def convex_hull(points: np.ndarray) -> list[tuple[float, float]]:
@@ -154,6 +156,7 @@ def _ramp_row(face: RampFace, config: SimConfig) -> np.ndarray:
     row[R_INV:R_INV + 4] = np.linalg.inv(mat).ravel()
     step = max(_height(face, u0, 0.0), _height(face, u1, face.width))
     row[R_ENTER] = 1.0 if step <= config.max_step + 1e-9 else 0.0
+    row[R_HILL] = 1.0 if face.hill else 0.0
     return row
 
 
@@ -215,7 +218,14 @@ def _solids_on_ramp(ramp: np.ndarray, solids: list[tuple[list[tuple[float, float
 
 
 def compile_scene(world: World, config: SimConfig) -> Scene:
-    """Build the kernel arrays for ``world`` under ``config``'s clearances and sensor height."""
+    """Build the kernel arrays for ``world`` under ``config``'s clearances and sensor height.
+
+    :raises WorldError: the world's ramps do not mark exactly one hill
+        (:func:`~sim.world.model.hill_problem`).
+    """
+    problem = hill_problem(world.boxes)
+    if problem is not None:
+        raise WorldError(f"world {world.name!r}: {problem[1]}", field=f"boxes[{problem[0]}].hill")
     faces = world.ramps()
     ramps = np.array([_ramp_row(f, config) for f in faces]).reshape(-1, RAMP_COLS)
     rows: list[tuple[float, ...]] = []

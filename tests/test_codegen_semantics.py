@@ -90,6 +90,8 @@ class SismicDriver:
             self.phase = PHASE_DONE
         elif "Climb" in config and self.phase < PHASE_CLIMB:
             self.phase = PHASE_CLIMB
+        elif "Search" in config and "Climb" not in config and self.phase == PHASE_CLIMB:
+            self.phase = PHASE_SEARCH  # back from the climb machine (chart convention 6, issue 11 item 3)
 
     def snapshot(self, fired: str = "") -> Snapshot:
         config = self.interp._configuration

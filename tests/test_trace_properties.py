@@ -149,6 +149,17 @@ def test_phases_in_order(trace) -> None:
     assert only(t, "phases_in_order")[-1].tick == len(t) - 1
 
 
+def test_back_from_climb_to_search_is_in_order(trace) -> None:
+    # a controller may leave its climb machine for the search (a dead end, issue 11 item 3): climb -> search
+    # in a search state is in order, done -> search is not
+    t = doctor(trace)
+    k = int(np.argmax(np.asarray(t.phase) == 1)) // 2  # the middle of the search
+    t.phase[k - 50:k] = 1
+    assert only(t, "phases_in_order") == []
+    t.phase[k - 50:k] = 2
+    assert [v.tick for v in only(t, "phases_in_order")] == [k]
+
+
 def test_violation_reports_tick_time_state(trace) -> None:
     t = doctor(trace)
     t.left[5] = -600

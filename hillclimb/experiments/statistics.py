@@ -3,8 +3,8 @@ Kaplan–Meier summaries of mission and search time with unfinished runs censore
 a log-rank test against the thesis default setting.
 
 Censoring rule. A run's *mission time* is an event only when the outcome is ``success``; every other
-run (timeout, fell, stuck, climb failed, false hill, error) never completed the mission within the cap,
-so it is right-censored **at the cap**. Censoring at the cap rather than at the moment the run ended
+run (timeout, fell, stuck, climb failed, wrong hill, false hill, error) never completed the mission within
+the cap, so it is right-censored **at the cap**. Censoring at the cap rather than at the moment the run ended
 keeps censoring non-informative: a run that fell at 300 s is not "still going" at 300 s, it is a run
 that will not succeed by the cap. *Search time* is an event when the hill was really found (the climb
 machine was entered and the outcome is not ``false_hill``), censored at the cap otherwise.
@@ -21,7 +21,8 @@ import numpy as np
 from scipy import stats
 
 OUTCOMES = (
-    "success", "false_hill", "climb_failed", "fell", "timeout", "stuck", "error", "contract_violation"
+    "success", "false_hill", "climb_failed", "wrong_hill", "fell", "timeout", "stuck", "error",
+    "contract_violation",
 )
 
 

@@ -116,6 +116,7 @@ def replay_html(trace: Trace, *, world: World | None = None, model: ChartModel |
         phases=PHASES,
         solid_stops=scale_stops("solid", tops["solid"]) if world is not None else [],
         ramp_stops=scale_stops("ramp", tops["ramp"]) if world is not None and world.ramps() else [],
+        decoys=world is not None and any(not f.hill for f in world.ramps()),
         no_chart="" if picture is not None else "no statechart for this controller",
     )
 

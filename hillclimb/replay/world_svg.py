@@ -80,15 +80,18 @@ def world_layers(world: World | None) -> tuple[str, dict[str, float]]:
         outline = np.array([face.point(us[0], 0), face.point(us[0], w), face.point(face.length, w),
                             face.point(face.length, 0)])[:, :2]
         tilt = math.degrees(face.tilt)
-        parts.append(f'<polygon class="ramp-outline" points="{_points(outline)}"><title>'
-                     f"{html.escape(face.name)}: ramp {tilt:.1f}°, top edge {face.top_height:.2f} m (a drop)"
+        # a decoy (issue 11 item 3) is drawn dashed, its high end a dead end rather than a drop
+        kind, end = ("", "a drop") if face.hill else (" decoy", "a dead end, not the hill")
+        parts.append(f'<polygon class="ramp-outline{kind}" points="{_points(outline)}"><title>'
+                     f"{html.escape(face.name)}: ramp {tilt:.1f}°, top edge {face.top_height:.2f} m ({end})"
                      "</title></polygon>")
         foot, top = face.point(u0, w / 2), face.point(face.length, w / 2)
         tail, head = foot + 0.2 * (top - foot), foot + 0.8 * (top - foot)
         parts.append(f'<line class="slope" x1="{tail[0]:.4f}" y1="{tail[1]:.4f}" x2="{head[0]:.4f}" '
                      f'y2="{head[1]:.4f}" marker-end="url(#hc-arrow)"/>')
         edge = np.array([face.point(face.length, 0), face.point(face.length, w)])
-        parts.append(f'<line class="drop" x1="{edge[0, 0]:.4f}" y1="{edge[0, 1]:.4f}" '
+        parts.append(f'<line class="{"drop" if face.hill else "dead-end"}" x1="{edge[0, 0]:.4f}" '
+                     f'y1="{edge[0, 1]:.4f}" '
                      f'x2="{edge[1, 0]:.4f}" y2="{edge[1, 1]:.4f}"/>')
     for blk in world.blocks():
         corners = blk.corners()

@@ -7,8 +7,14 @@ world is checked solvable as before (the robot disc can drive on the floor from 
 the ramp, through the doorways if there are any), and the same ``(seed, kind)`` always gives the same
 world. ``mixed`` draws the kind from the seed, so a seed range covers the whole family.
 
-Several ramps (one the hill, the others dead ends) are not in the family yet: the referee would first
-have to tell the hill from a decoy (see the README, "Worlds").
+``decoys`` worlds have two or three ramps: one is the hill (a free top edge ending in a drop, as in the
+thesis), the others are **dead ends** — boards of the same slope range whose high end abuts a tall block
+(a *backstop*, 0.15–0.30 m higher than the board's top edge, a little wider than the board), as a plank
+leant against a crate: a robot driving up one meets the backstop with its bumper (the front cliff
+sensors are 0.15 m ahead of the centre, the bumper 0.165 m) and never sees a drop, so the top cannot be
+reached and the way on is back down (issue 11 item 3). The hill is checked as for every kind (foot and
+top reachable); each decoy's foot must be reachable too (a decoy nobody can drive onto tests nothing),
+and no decoy may stand in the hill's approach or drop zone.
 """
 
 from __future__ import annotations
@@ -38,6 +44,8 @@ class WorldKind:
     doorway: tuple[float, float] = (0.55, 0.9)
     #: boxes lying on the ramp (0.3 × 0.3 × 0.2 m, like CyberSim's Support_O2)
     boxes_on_ramp: tuple[int, int] = (0, 1)
+    #: decoy ramps (dead ends against a backstop) besides the hill
+    decoys: tuple[int, int] = (0, 0)
 
 
 KINDS: dict[str, WorldKind] = {
@@ -79,6 +87,16 @@ KINDS: dict[str, WorldKind] = {
             block_height=(0.15, 0.5),
             boxes_on_ramp=(1, 3),
         ),
+        WorldKind(
+            "decoys",
+            "7–12 m rooms with two or three ramps: one the hill, the others dead ends whose high end "
+            "abuts a tall block",
+            room=(7.0, 12.0),
+            blocks=(2, 6),
+            block_size=(0.2, 1.0),
+            block_height=(0.15, 0.5),
+            decoys=(1, 2),
+        ),
     )
 }
 #: the kind is drawn from the seed
@@ -87,7 +105,8 @@ FAMILY_NAMES: tuple[str, ...] = (*KINDS, MIXED)
 
 
 def kind_for(seed: int, family: str) -> WorldKind:
-    """The kind a seed of ``family`` builds (``mixed``: drawn from the seed, the same for every attempt)."""
+    """The kind a seed of ``family`` builds (``mixed``: drawn from the seed, the same for every attempt;
+    each of the kinds with probability 1/5, so decoy worlds are a fifth of a mixed range)."""
     if family != MIXED:
         return KINDS[family]
     rng = np.random.default_rng(np.random.SeedSequence([seed & 0xFFFFFFFFFFFFFFFF, 0x6B696E64]))

@@ -16,6 +16,7 @@ Units: **metres** for every length and position, **degrees** for every angle (``
     boxes:                                                 # CyberSim 3D_Physics_Box objects
     - {name: Board_O1, role: ramp, position: [x, y, z], axis: [x, y, z], angle_deg: 23.26,
        size: [1.5, 4.0, 0.01]}                             # centre, rotation axis+angle, edge lengths
+    - {name: decoy, role: ramp, hill: false, ...}          # several ramps: exactly one says hill: true
 
     terrain: {file: rh.terrain.npz, origin: [0.0, 0.0], cell: 0.02, shape: [1025, 1025],
               max_slope_deg: 20.0, digest: 0123456789abcdef}       # optional mesh terrain
@@ -26,7 +27,9 @@ first 16 hex digits of the sha256 of its float64 bytes, so a stale or foreign fi
 :func:`save_world` writes it as ``<world file stem>.terrain.npz``.
 
 A footprint is a simple polygon (either orientation is accepted; it is stored counter-clockwise). Box
-``role`` is ``ramp`` (a drivable tilted board) or ``block`` (an obstacle). Solids may overlap.
+``role`` is ``ramp`` (a drivable tilted board) or ``block`` (an obstacle). Solids may overlap. A ramp's
+optional ``hill`` says whether it is the hill (``true``) or a decoy (``false``, a dead end): a world's
+only ramp is its hill; a world with several ramps marks exactly one ``hill: true`` (issue 11 item 3).
 
 Every error is a :class:`WorldError` naming the file, the line and the field path (e.g.
 ``boxes[0].size[2]``). Saving then loading gives an equal :class:`World`: angles are written as the
@@ -52,7 +55,7 @@ from shapely.geometry import Polygon
 
 from hillclimb.errors import WorldError
 from sim.terrain import Terrain, check_heights
-from sim.world.model import Box, BoxRole, Solid, StartPose, World, vector3
+from sim.world.model import Box, BoxRole, Solid, StartPose, World, hill_problem, vector3
 
 FORMAT = "hillclimb-world/1"
 HEADER = f"""\
@@ -239,6 +242,8 @@ def _box_map(b: Box) -> CommentedMap:
     m["axis"] = _flow_seq([float(c) for c in b.axis])
     m["angle_deg"] = exact_degrees(b.angle)
     m["size"] = _flow_seq([float(c) for c in b.size])
+    if b.hill is not None:
+        m["hill"] = bool(b.hill)
     return m
 
 
@@ -378,8 +383,12 @@ def _build(data: Any, file: str | None) -> World:
                 angle=math.radians(_num(data, ["boxes", i, "angle_deg"], file)),
                 size=vec["size"],
                 role=cast(BoxRole, str(b["role"])),  # the schema's enum admits only the BoxRole values
+                hill=None if b.get("hill") is None else bool(b["hill"]),
             )
         )
+    problem = hill_problem(boxes)
+    if problem is not None:
+        raise _fail(problem[1], data, ["boxes", problem[0], "hill"], file)
     return World(
         name=str(data["name"]),
         arena=arena,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import zlib
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -87,14 +88,14 @@ def generate_world(
 
 
 def reaches_ramp_foot(world: World, *, step: float = GRID_STEP) -> bool:
-    """Whether the robot disc can drive on the floor from the start to the foot of the first ramp."""
-    ramps = world.ramps()
-    if not ramps:
+    """Whether the robot disc can drive on the floor from the start to the foot of the hill ramp."""
+    hill = world.hill()
+    if hill is None:
         return False
     free, origin = free_space(world, step=step)
     labels, _ = ndimage.label(free)
     start = _cell((world.start.x, world.start.y), origin, step, free.shape)
-    goal = _cell(approach_point(ramps[0]), origin, step, free.shape)
+    goal = _cell(approach_point(hill), origin, step, free.shape)
     if start is None or goal is None or not free[start] or not free[goal]:
         return False
     return bool(labels[start] == labels[goal])
@@ -162,22 +163,7 @@ def _ramp(
         slope = math.radians(float(rng.uniform(*slope_deg)))
         yaw = float(rng.uniform(-math.pi, math.pi))
         foot = np.array([rng.uniform(0, width), rng.uniform(0, depth), 0.0])
-        rot = Rotation.from_euler("ZX", [yaw, slope])  # intrinsic: yaw, then tilt about the local x axis
-        mat = rot.as_matrix()
-        e_u, normal = mat[:, 1], mat[:, 2]
-        centre = foot + e_u * (length / 2) - normal * (BOARD_THICKNESS / 2)
-        rotvec = rot.as_rotvec()
-        angle = float(np.linalg.norm(rotvec))
-        axis = vector3(rotvec / angle)
-        angle = representable_angle(angle)  # so that save → load gives an equal world
-        board = Box(
-            "ramp",
-            vector3(centre),
-            axis,
-            angle,
-            (board_w, length, BOARD_THICKNESS),
-            "ramp",
-        )
+        board = _board("ramp", foot, yaw, slope, length, board_w)
         face = board.top_face()
         footprint = Polygon(face.corners()[:, :2])
         ehat = np.asarray(face.e_u[:2]) / np.linalg.norm(face.e_u[:2])
@@ -191,6 +177,21 @@ def _ramp(
         if interior.contains(zone):
             return board, zone
     return None
+
+
+def _board(name: str, foot: np.ndarray, yaw: float, slope: float, length: float, board_w: float,
+           hill: bool | None = None) -> Box:
+    """A thin ramp board whose low edge's centre is ``foot`` on the floor, rising along ``yaw`` (the
+    direction its local y axis points, rotated from +y) at ``slope`` radians."""
+    rot = Rotation.from_euler("ZX", [yaw, slope])  # intrinsic: yaw, then tilt about the local x axis
+    mat = rot.as_matrix()
+    e_u, normal = mat[:, 1], mat[:, 2]
+    centre = foot + e_u * (length / 2) - normal * (BOARD_THICKNESS / 2)
+    rotvec = rot.as_rotvec()
+    angle = float(np.linalg.norm(rotvec))
+    axis = vector3(rotvec / angle)
+    angle = representable_angle(angle)  # so that save → load gives an equal world
+    return Box(name, vector3(centre), axis, angle, (board_w, length, BOARD_THICKNESS), "ramp", hill)
 
 
 def _attempt(
@@ -301,7 +302,8 @@ def _family_world(seed: int, family: str, slope_deg: tuple[float, float], name: 
         )
         source = f"generate_world(seed={seed}, family={family!r}): kind {kind.name}; attempt {attempt}"
         world = _family_attempt(rng, kind, slope_deg, name or f"{kind.name}-{seed}", source)
-        if world is not None and reaches_ramp_foot(world) and ramp_top_reachable(world):
+        if world is not None and reaches_ramp_foot(world) and ramp_top_reachable(world) \
+                and decoy_feet_reachable(world):
             return world
     raise WorldError(f"no solvable {kind.name} world found in {MAX_ATTEMPTS} attempts", field="seed")
 
@@ -328,6 +330,24 @@ def _family_attempt(
                 on_ramp.append(hull)
                 break
     taken: list[Polygon] = [keep_clear]
+    decoy_notes: list[str] = []
+    n_decoys = int(rng.integers(kind.decoys[0], kind.decoys[1] + 1))
+    if n_decoys:
+        boxes[0] = replace(ramp, hill=True)  # several ramps: the hill says so (sim.world.model)
+    for k in range(n_decoys):
+        placed = _decoy(rng, interior, taken, width, depth, slope_deg, k + 1)
+        if placed is None:
+            return None  # a decoys world without its decoys would be another kind: try again
+        board, backstop, zone = placed
+        boxes.append(board)
+        solids.append(backstop)
+        taken.append(zone)
+        face = board.top_face()
+        decoy_notes.append(
+            f"decoy {board.name} (a dead end): slope {math.degrees(face.tilt):.2f}°, length "
+            f"{face.length:.2f} m, width {face.width:.2f} m, its {face.top_height:.3f} m high end against "
+            f"{backstop.name} ({backstop.height:.3f} m tall)"
+        )
     n_partitions = int(rng.integers(kind.partitions[0], kind.partitions[1] + 1))
     for k in range(n_partitions):
         for _ in range(60):
@@ -355,7 +375,64 @@ def _family_attempt(
                 taken.append(rect)
                 break
     return _finish(rng, interior, solids, boxes, name, source, (width, depth),
-                   (f"kind {kind.name}: {kind.description}",), boxes_note=True)
+                   (f"kind {kind.name}: {kind.description}", *decoy_notes), boxes_note=True)
+
+
+#: a decoy's backstop: how far it reaches beyond the board's top edge (m), how much wider than the board
+#: on each side (m), and how much higher than the top edge (m)
+_BACKSTOP_DEPTH = (0.3, 0.5)
+_BACKSTOP_MARGIN = 0.15
+_BACKSTOP_RISE = (0.15, 0.3)
+
+
+def _decoy(
+    rng: np.random.Generator, interior: Polygon, taken: list[Polygon], width: float, depth: float,
+    slope_deg: tuple[float, float], k: int,
+) -> tuple[Box, Solid, Polygon] | None:
+    """A dead-end ramp ``decoy-k``: a board like the hill's (same slope range, 0.8–2.5 m long, 0.7–1.2 m
+    wide) whose high end abuts a tall block ``backstop-k``; with the floor zone that must stay clear (the
+    board, its backstop and the approach to its foot), which overlaps none of ``taken``. ``None`` when
+    none fits."""
+    size = min(width, depth)
+    for _ in range(200):
+        length = float(rng.uniform(0.8, min(2.5, 0.4 * size)))
+        board_w = float(rng.uniform(0.7, 1.2))
+        slope = math.radians(float(rng.uniform(*slope_deg)))
+        yaw = float(rng.uniform(-math.pi, math.pi))
+        foot = np.array([rng.uniform(0, width), rng.uniform(0, depth), 0.0])
+        reach = float(rng.uniform(*_BACKSTOP_DEPTH))
+        rise = float(rng.uniform(*_BACKSTOP_RISE))
+        board = _board(f"decoy-{k}", foot, yaw, slope, length, board_w, hill=False)
+        face = board.top_face()
+        ehat = np.asarray(face.e_u[:2]) / np.linalg.norm(face.e_u[:2])
+        near = [face.point(face.length, -_BACKSTOP_MARGIN)[:2],
+                face.point(face.length, face.width + _BACKSTOP_MARGIN)[:2]]
+        stop = Polygon([near[0], near[1], near[1] + ehat * reach, near[0] + ehat * reach])
+        footprint = Polygon(face.corners()[:, :2])
+        zone = unary_union(
+            [footprint, stop, shapely.affinity.translate(footprint, *(-ehat * _APPROACH))]
+        ).convex_hull
+        if interior.contains(zone) and not any(zone.buffer(0.1).intersects(t) for t in taken):
+            backstop = Solid(f"backstop-{k}", footprint_tuple(stop), round(face.top_height + rise, 3))
+            return board, backstop, zone
+    return None
+
+
+def decoy_feet_reachable(world: World, *, step: float = GRID_STEP) -> bool:
+    """Whether the robot disc can drive on the floor from the start to the foot of every decoy ramp."""
+    decoys = [f for f in world.ramps() if not f.hill]
+    if not decoys:
+        return True
+    free, origin = free_space(world, step=step)
+    labels, _ = ndimage.label(free)
+    start = _cell((world.start.x, world.start.y), origin, step, free.shape)
+    if start is None or not free[start]:
+        return False
+    for face in decoys:
+        goal = _cell(approach_point(face), origin, step, free.shape)
+        if goal is None or not free[goal] or labels[goal] != labels[start]:
+            return False
+    return True
 
 
 def _finish(
@@ -417,9 +494,11 @@ def _partition(
 
 
 def ramp_top_reachable(world: World, *, step: float = GRID_STEP) -> bool:
-    """Whether the robot disc can drive up the first ramp from its foot to its top edge between the boxes
+    """Whether the robot disc can drive up the hill ramp from its foot to its top edge between the boxes
     lying on it (in the ramp's own face coordinates; the disc must stay on the board)."""
-    face = world.ramps()[0]
+    face = world.hill()
+    if face is None:
+        return False
     u0 = face.floor_u()
     us = np.arange(u0 + step / 2, face.length, step)
     vs = np.arange(step / 2, face.width, step)

@@ -50,15 +50,20 @@ class PhysicalLimit:
 
 
 def physical_limit(world: World, *, step: float = GRID_STEP) -> PhysicalLimit:
-    """The :class:`PhysicalLimit` of ``world`` (its first ramp is the hill).
+    """The :class:`PhysicalLimit` of ``world``: the mission on its hill ramp (decoy ramps are obstacles
+    on the floor, as every other box).
 
-    :raises WorldError: the world has no ramp, or the start cannot reach the ramp's foot on the floor.
+    :raises WorldError: the world has no ramp, or the start cannot reach the hill's foot on the floor.
     """
     ramps = world.ramps()
     if not ramps:
+        if world.terrain is not None:
+            raise WorldError("the world's hills are mesh terrain, not a ramp board: no limit is computed "
+                             "for terrain (its hill has no single foot and top edge)", field="terrain")
         raise WorldError("the world has no ramp, so it has no mission", field="boxes")
-    face = ramps[0]
-    hill = next(b for b in world.boxes if b.role == "ramp")
+    face = next(f for f in ramps if f.hill)
+    boards = [b for b in world.boxes if b.role == "ramp"]
+    hill = boards[ramps.index(face)]
     # The board is an obstacle on the floor only where it has risen more than a step above it (a
     # CyberSim board's low end sinks into the floor, so its footprint reaches beyond the foot).
     raised_u = face.floor_u() + MAX_STEP / math.sin(face.tilt)

@@ -8,6 +8,9 @@ A world is a floor inside an arena rectangle, static **solids** (vertical prisms
 floor: walls, blocks — what an STL scene holds), and oriented **boxes** (CyberSim ``3D_Physics_Box``
 objects). A box with ``role: ramp`` is a tilted board whose top face can be driven on; a box with
 ``role: block`` is an obstacle (lying on the floor, or on a ramp).
+Exactly one ramp is **the hill** (the one the mission is about, issue 11 item 3); any others are
+decoys, dead ends whose top cannot be reached or must not be taken for the hill. A world's only ramp is
+its hill; with several, exactly one says ``hill=True`` (:func:`hill_problem`).
 A world may also carry drivable mesh **terrain** (:class:`~sim.terrain.Terrain`, a height field):
 then the floor is that ground instead of the plane z = 0.
 """
@@ -16,7 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -56,6 +59,8 @@ class Box:
     angle: float
     size: tuple[float, float, float]
     role: BoxRole = "block"
+    #: a ramp: the hill (True) or a decoy (False); None = not said (the only ramp of a world is its hill)
+    hill: bool | None = None
 
     def rotation(self) -> np.ndarray:
         """3×3 rotation matrix (Rodrigues) from box-local to world."""
@@ -120,6 +125,8 @@ class RampFace:
     normal: tuple[float, float, float]
     length: float
     width: float
+    #: the hill of its world (True) or a decoy ramp (False); see :meth:`World.ramps`
+    hill: bool = True
 
     @property
     def tilt(self) -> float:
@@ -179,7 +186,47 @@ class World:
     terrain: Terrain | None = None
 
     def ramps(self) -> tuple[RampFace, ...]:
-        return tuple(b.top_face() for b in self.boxes if b.role == "ramp")
+        """The top faces of the ramp boards, in box order, each marked the hill or a decoy (a world's
+        only ramp is its hill unless it says otherwise)."""
+        boards = [b for b in self.boxes if b.role == "ramp"]
+        return tuple(replace(b.top_face(), hill=is_hill(b, len(boards))) for b in boards)
+
+    def hill(self) -> RampFace | None:
+        """The hill ramp's top face (None: the world has no ramp, or no ramp is its hill)."""
+        return next((f for f in self.ramps() if f.hill), None)
 
     def blocks(self) -> tuple[Box, ...]:
         return tuple(b for b in self.boxes if b.role == "block")
+
+
+def is_hill(board: Box, n_ramps: int) -> bool:
+    """Whether ramp ``board`` of a world with ``n_ramps`` ramps is its hill: as it says, else only if it
+    is the world's only ramp."""
+    return board.hill if board.hill is not None else n_ramps == 1
+
+
+def hill_problem(boxes: Iterable[Box]) -> tuple[int, str] | None:
+    """What is wrong with the hill/decoy marks of a world's ``boxes``, as (index of the box to blame,
+    message), or None. Rules: ``hill`` is for ramps only; a world's only ramp is its hill (it may not say
+    ``hill: false``); a world with several ramps marks exactly one ``hill: true``."""
+    boxes = list(boxes)
+    ramps = [i for i, b in enumerate(boxes) if b.role == "ramp"]
+    for i, b in enumerate(boxes):
+        if b.role != "ramp" and b.hill is not None:
+            return i, f"hill is only for ramps (box {b.name!r} is a {b.role})"
+    if len(ramps) == 1:
+        i = ramps[0]
+        if boxes[i].hill is False:
+            return i, (f"ramp {boxes[i].name!r} is the world's only ramp, so it is the hill: remove "
+                       "hill: false (a world needs one hill)")
+        return None
+    if len(ramps) > 1:
+        hills = [i for i in ramps if boxes[i].hill]
+        names = ", ".join(repr(boxes[i].name) for i in ramps)
+        if not hills:
+            return ramps[0], (f"the world has {len(ramps)} ramps ({names}): exactly one must say "
+                              "hill: true (the others are decoys, hill: false), found none")
+        if len(hills) > 1:
+            return hills[1], (f"the world has {len(ramps)} ramps ({names}): exactly one may say hill: "
+                              f"true, found {len(hills)} ({', '.join(repr(boxes[i].name) for i in hills)})")
+    return None

@@ -49,6 +49,8 @@ EVENT_STYLES: dict[str, dict[str, Any]] = {
 }
 _SLOPE_ARROW = "#08306b"
 _DROP = "#d62728"
+#: a decoy ramp (issue 11 item 3): its outline and its high end (a dead end, not a drop)
+_DECOY = "#7b3294"
 _DEFAULT_EVENT = {"marker": "*", "color": "#ff7f0e", "ms": 12, "mec": "black", "ls": "none"}
 
 
@@ -89,8 +91,9 @@ def draw_world(
                 zorder=2,
             )
         )
-    for face in world.ramps():
-        _draw_ramp(ax, face, ramp_mapping)
+    faces = world.ramps()
+    for face in faces:
+        _draw_ramp(ax, face, ramp_mapping, several=len(faces) > 1)
     for blk in world.blocks():
         corners = blk.corners()
         hull = _convex_hull(corners[:, :2])
@@ -248,6 +251,9 @@ def _world_handles(world: World) -> list[Any]:
     if world.ramps():
         handles.append(FancyArrowPatch((0, 0), (1, 0), color=_SLOPE_ARROW, label="ramp: up-slope direction"))
         handles.append(Line2D([], [], color=_DROP, lw=3.0, label="ramp top edge (a drop)"))
+    if any(not f.hill for f in world.ramps()):
+        handles.append(Line2D([], [], color=_DECOY, lw=2.0, ls="--",
+                              label="decoy ramp (high end a dead end, not the hill)"))
     return handles
 
 
@@ -283,8 +289,10 @@ def _draw_trajectory(ax: Axes, xy: np.ndarray, phases: np.ndarray | None) -> lis
     return handles
 
 
-def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
-    """The part of the board above the floor, in strips shaded by height; arrow up-slope; top edge."""
+def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable, *, several: bool = False) -> None:
+    """The part of the board above the floor, in strips shaded by height; arrow up-slope; top edge (the
+    hill's a red drop, a decoy's a dashed purple dead end). With ``several`` ramps each label says which
+    is the hill and which a decoy."""
     u0, w = face.floor_u(), face.width
     us = np.linspace(min(u0, face.floor_u(0.0), face.floor_u(w)), face.length, _RAMP_STRIPS + 1)
     strips, colours = [], []
@@ -297,7 +305,10 @@ def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
     outline = np.array(
         [face.point(us[0], 0), face.point(us[0], w), face.point(face.length, w), face.point(face.length, 0)]
     )[:, :2]
-    ax.add_patch(_polygon(outline, facecolor="none", edgecolor="#333333", lw=0.8, zorder=4))
+    if face.hill:
+        ax.add_patch(_polygon(outline, facecolor="none", edgecolor="#333333", lw=0.8, zorder=4))
+    else:
+        ax.add_patch(_polygon(outline, facecolor="none", edgecolor=_DECOY, lw=1.8, ls="--", zorder=4))
     foot = face.point(u0, w / 2)
     top = face.point(face.length, w / 2)
     tail = foot + 0.15 * (top - foot)
@@ -313,23 +324,25 @@ def _draw_ramp(ax: Axes, face: RampFace, mapping: ScalarMappable) -> None:
         )
     )
     edge = np.array([face.point(face.length, 0), face.point(face.length, w)])
-    ax.plot(edge[:, 0], edge[:, 1], color=_DROP, lw=3.0, zorder=6, solid_capstyle="butt")
+    ax.plot(edge[:, 0], edge[:, 1], color=_DROP if face.hill else _DECOY, lw=3.0, zorder=6,
+            solid_capstyle="butt")
     box_style = {"boxstyle": "round,pad=0.2", "facecolor": "white", "edgecolor": "none", "alpha": 0.8}
     out = np.asarray(face.e_u[:2]) / max(1e-12, float(np.linalg.norm(face.e_u[:2])))
     ax.annotate(
-        f"drop, {face.top_height:.2f} m",
+        f"{'drop' if face.hill else 'dead end'}, {face.top_height:.2f} m",
         tuple(top[:2]),
         xytext=tuple(12 * out),
         textcoords="offset points",
         ha="center",
         va="center",
         fontsize=7,
-        color="#d62728",
+        color=_DROP if face.hill else _DECOY,
         zorder=7,
         bbox=box_style,
     )
+    role = (" (hill)" if face.hill else " (decoy)") if several else ""
     ax.annotate(
-        f"{face.name}, {math.degrees(face.tilt):.2f}°",
+        f"{face.name}{role}, {math.degrees(face.tilt):.2f}°",
         tuple(foot[:2]),
         xytext=(0, -4),
         textcoords="offset points",
