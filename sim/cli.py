@@ -395,8 +395,9 @@ def worlds_generate(
         typer.Option(
             "--family",
             help="A kind of the world family: classic, large (8–15 m rooms, many larger blocks), passages "
-            "(interior walls with narrow doorways), cluttered-ramp (1–3 boxes on the ramp), or mixed (the "
-            "kind drawn from the seed). Overrides --width/--depth/--blocks/--box-on-ramp.",
+            "(interior walls with narrow doorways), cluttered-ramp (1–3 boxes on the ramp), decoys (the hill "
+            "and 1–2 dead-end ramps), or mixed (the kind drawn from the seed). Overrides "
+            "--width/--depth/--blocks/--box-on-ramp.",
         ),
     ] = None,
 ) -> None:

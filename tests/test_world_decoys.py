@@ -153,7 +153,14 @@ def test_decoy_worlds_have_one_free_hill_and_dead_ends(decoys) -> None:  # type:
 
 
 def test_mixed_includes_decoys() -> None:
+    import json
+
+    from sim.world.family import FAMILY_NAMES
+
     assert "decoys" in KINDS
+    schema = json.loads((Path(__file__).parents[1] / "hillclimb/experiments/spec.schema.json").read_text())
+    text = json.dumps(schema)
+    assert f'"enum": {json.dumps(list(FAMILY_NAMES))}' in text  # specs accept exactly the family's kinds
     drawn = [kind_for(seed, "mixed").name for seed in range(200)]
     assert 0.1 < drawn.count("decoys") / len(drawn) < 0.3  # one kind in five
 
