@@ -23,12 +23,12 @@ def world_for_trace(trace: Trace, world: str | Path | None = None, *, source: st
 
     :raises WorldError: the trace's world is not built in (a generated or imported world): pass it.
     """
-    from sim.world.builtin import builtin_world_names, load_world
+    from sim.world.builtin import IMPORTED, builtin_world_names, load_world
 
     if world is not None:
         return load_world(world)
     named = str(trace.metadata.get("world", ""))
-    if named in builtin_world_names():
+    if named in builtin_world_names() or named in IMPORTED:
         return load_world(named)
     raise WorldError(f"the trace ran in world {named!r}, which is not built in; pass its file with --world",
                      file=source, field="--world")

@@ -4,10 +4,16 @@ The built-ins are the thesis's two CyberSim environments and the two small test 
 with :func:`sim.world.cybersim.import_cybersim` and committed in the project format (the CyberSim files
 themselves are reference data and stay outside the repository, SPEC §5). Regenerate them with
 ``python -m sim.world.builtin /path/to/cybersim``.
+
+``ramps-and-hills`` (CyberSim's 20 m × 20 m "Ramps and hills", mesh terrain) is named like a built-in
+but imported from the CyberSim folder when first used (:data:`IMPORTED`): its terrain grid (1025 × 1025
+heights) is derived from the reference mesh and is not committed. The folder is ``HILLCLIMB_CYBERSIM``,
+else ``../shared/cybersim`` beside the repository; without it the name is one clear error.
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -27,6 +33,19 @@ CYBERSIM_SOURCES = {
 }
 
 
+#: names of the worlds imported from the CyberSim folder when first used (not committed, see above)
+IMPORTED = {
+    "ramps-and-hills": "Environment - Ramps and hills.xml",
+}
+
+
+def cybersim_dir() -> Path:
+    """The CyberSim reference folder: ``$HILLCLIMB_CYBERSIM``, else ``../shared/cybersim`` beside the
+    repository (as the tests' ``CYBERSIM_DIR``)."""
+    env = os.environ.get("HILLCLIMB_CYBERSIM")
+    return Path(env) if env else Path(__file__).resolve().parents[2].parent / "shared" / "cybersim"
+
+
 def builtin_world_names() -> list[str]:
     """Names of the built-in worlds, sorted."""
     return sorted(p.stem for p in WORLDS_DIR.glob("*.yaml"))
@@ -41,7 +60,7 @@ def builtin_world_path(name: str) -> Path:
     if not path.is_file():
         raise WorldError(
             f"unknown world {name!r}: not a file, and the built-in worlds are "
-            f"{', '.join(builtin_world_names())}",
+            f"{', '.join(builtin_world_names())} (and {', '.join(IMPORTED)}, imported from CyberSim)",
             field="world",
         )
     return path
@@ -65,8 +84,24 @@ def load_world(name_or_path: str | Path) -> World:
         if not path.is_file():
             raise WorldError("world file not found", file=path)
         return load_world_file(path)
+    if text in IMPORTED:
+        return _import_named(text, str(cybersim_dir()))
     path = builtin_world_path(text)
     return _load_builtin(path, path.stat().st_mtime_ns)
+
+
+@lru_cache(maxsize=4)
+def _import_named(name: str, folder: str) -> World:
+    """Import :data:`IMPORTED` world ``name`` from the CyberSim ``folder`` (once per process)."""
+    from sim.world.cybersim import import_cybersim
+
+    xml = Path(folder) / IMPORTED[name]
+    if not xml.is_file():
+        raise WorldError(f"world {name!r} is imported from the CyberSim reference file {IMPORTED[name]!r}, "
+                         f"which is not in {folder} (set HILLCLIMB_CYBERSIM to the CyberSim folder)",
+                         file=xml, field="world")
+    world, _ = import_cybersim(xml, name=name)
+    return world
 
 
 @lru_cache(maxsize=32)
