@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import ctypes
 import functools
+import hashlib
+import re
 from pathlib import Path
 from typing import Any
 
@@ -84,15 +86,16 @@ def _kernel_entries(path: Path) -> tuple[Any, Any]:
 def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
                 right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
                 segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
-                faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray,
-                tick0: int, row_step: int, ticks: int) -> tuple[int, int, int]:
+                worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int,
+                rec: np.ndarray, presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
+                ticks: int) -> tuple[int, int, int]:
     """``ticks`` control periods of ``hc_step_batch`` then the simulator (see Simulator.step_many);
     like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls)."""
     running = 0
     for k in range(ticks):
         step(cs, rec_p, mask_p, out_p, n)
-        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, faults, noise,
-                          row0 + k * row_step, rec, presses, tick0 + k)
+        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                          world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
         if running == 0:
             return k + 1, 0, 0
     return ticks, running, 0
@@ -103,9 +106,10 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
                  n: int, raw: np.ndarray, frames: np.ndarray, moves: np.ndarray, bools: np.ndarray,
                  bits: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
                  states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
-                 index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
-                 faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray,
-                 tick0: int, row_step: int, ticks: int) -> tuple[int, int, int]:
+                 index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, worlds: np.ndarray,
+                 world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray,
+                 presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
+                 ticks: int) -> tuple[int, int, int]:
     """As :func:`_batch_loop` through Open Interface frames and ``hc_stream_step_batch``; stops before
     advancing a tick whose frame the C parser rejected."""
     running = 0
@@ -114,8 +118,8 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
         code = step(cs, rec_p, frames_p, mask_p, out_p, status_p, n)
         if code != 0:
             return k, running, code
-        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, faults, noise,
-                          row0 + k * row_step, rec, presses, tick0 + k)
+        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                          world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
         if running == 0:
             return k + 1, 0, 0
     return ticks, running, 0
@@ -266,14 +270,43 @@ class CController:
                 for row in self.outputs]
 
 
+#: ``include:`` names in a chart's text (a superset is harmless: it only adds files to the fingerprint)
+_INCLUDE = re.compile(r"""include\s*:\s*["']?([^"'\s,}#]+)""")
+#: per process: (chart path, params) -> (fingerprint of the chart's files, built library)
+_BUILT: dict[tuple[str, tuple[tuple[str, str], ...]], tuple[str, Path]] = {}
+
+
+def chart_fingerprint(path: Path) -> str | None:
+    """sha256 over the bytes of a chart file and of every file its ``include:`` names (recursively),
+    or ``None`` when one cannot be read (then nothing is cached and loading reports the error)."""
+    digest = hashlib.sha256()
+    seen: set[Path] = set()
+    todo = [Path(path)]
+    while todo:
+        file = todo.pop()
+        try:
+            real = file.resolve()
+            if real in seen:
+                continue
+            seen.add(real)
+            data = real.read_bytes()
+        except (OSError, ValueError):
+            return None
+        digest.update(str(real).encode() + b"\0" + data + b"\0")
+        todo.extend(file.parent / name for name in _INCLUDE.findall(data.decode("utf-8", "replace")))
+    return digest.hexdigest()
+
+
 def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, contracts: bool = False,
                seed: int = 0, via_stream: bool | None = None) -> CController:
     """Generate C from ``chart``, build it and load it: the ``create_controller("c", ...)`` entry.
 
-    The core is generated into a temporary folder on every call (cheap); the build is cached by the
-    hash of the generated sources (:func:`generator.build.build`), so the same chart with the same
-    ``params`` compiles once. ``contracts`` is accepted for the common signature: contracts are checked
-    by sismic, the generated C carries none. ``seed`` is unused (the controller is deterministic).
+    The build is cached by the hash of the generated sources (:func:`generator.build.build`), so the
+    same chart with the same ``params`` compiles once; and per process by the chart's path, ``params``
+    and :func:`chart_fingerprint` (its bytes and its includes'), so a sweep's worker loads and
+    generates a chart once, not per task (issue 9: that was 0.16 s per generated world). ``contracts``
+    is accepted for the common signature: contracts are checked by sismic, the generated C carries
+    none. ``seed`` is unused (the controller is deterministic).
 
     :raises GenerationError: the generator core is not available or cannot translate the chart.
     :raises BuildError: the compiler is missing or fails.
@@ -290,9 +323,18 @@ def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, cont
         from runtime.sismic_controller import DEFAULT_CHART
 
         chart = DEFAULT_CHART
-    with tempfile.TemporaryDirectory(prefix="hillclimb-c-") as tmp:
-        generate(chart, Path(tmp), params={k: str(v) for k, v in (params or {}).items()})
-        library = build(Path(tmp))
+    overrides = {k: str(v) for k, v in (params or {}).items()}
+    fingerprint = chart_fingerprint(Path(chart)) if isinstance(chart, (str, Path)) else None
+    key = (str(Path(chart).resolve()), tuple(sorted(overrides.items()))) if fingerprint else None
+    known = _BUILT.get(key) if key else None
+    if known is not None and known[0] == fingerprint and known[1].is_file():
+        library = known[1]
+    else:
+        with tempfile.TemporaryDirectory(prefix="hillclimb-c-") as tmp:
+            generate(chart, Path(tmp), params=overrides)
+            library = build(Path(tmp))
+        if key is not None and fingerprint is not None:
+            _BUILT[key] = (fingerprint, library)
     controller = CController(n, library=library, via_stream=via_stream)
-    controller.params = {k: str(v) for k, v in (params or {}).items()}
+    controller.params = overrides
     return controller

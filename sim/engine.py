@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit
 
 from hillclimb.errors import SimulationError
+from sim.borrow import borrowed
 from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP, SimConfig
 from sim.contacts import CONTACT_SLOP, resolve_xy
 from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
@@ -64,7 +65,9 @@ from sim.kinematics import (
     S_Y,
     S_Z,
     change_surface,
+    entered_ramp,
     frame,
+    to_ramp,
     wheel_travel,
 )
 from sim.referee import RUNNING, judge_motion, judge_phase
@@ -148,39 +151,74 @@ def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.
     return c, s
 
 
+#: columns of the world offsets (see :class:`Simulator`): where a world's rows start in the stacked
+#: segments, segment bounds, spatial index, ramps and settings vector
+W_SEGS, W_BOUNDS, W_INDEX, W_RAMPS, W_CFG = range(5)
+
+
 @njit(cache=True)
 def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray,
-               cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, row: int, rec: np.ndarray,
-               presses: np.ndarray) -> None:
+               cfg: np.ndarray, worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray,
+               noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray, pose: np.ndarray) -> None:
     """Sensors of tick 0 for every robot (state rows already hold the start poses on the floor; a
-    start inside a ramp footprint is placed on that ramp)."""
-    pose = np.zeros((4, 3))
+    start inside a ramp footprint is placed on that ramp). World arrays as in :func:`advance`."""
+    states, rec, noise, pose = borrowed(states), borrowed(rec), borrowed(noise), borrowed(pose)
+    segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
+    cfg, faults, presses, worlds = borrowed(cfg), borrowed(faults), borrowed(presses), borrowed(worlds)
     for i in range(states.shape[0]):
+        w = world_of[i]
+        w_segs = segs[worlds[w, W_SEGS]:worlds[w + 1, W_SEGS]]
+        w_bounds = bounds[worlds[w, W_BOUNDS]:worlds[w + 1, W_BOUNDS]]
+        w_index = index[worlds[w, W_INDEX]:worlds[w + 1, W_INDEX]]
+        w_ramps = ramps[worlds[w, W_RAMPS]:worlds[w + 1, W_RAMPS]]
+        w_cfg = cfg[worlds[w, W_CFG]:worlds[w + 1, W_CFG]]
         st = states[i]
-        change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index)
-        _finish_tick(st, pose, segs, bounds, index, ramps, cfg, faults, noise[i, row], rec, i, presses, 0)
+        change_surface(st, w_ramps, w_cfg[C_MAXSTEP], w_segs, w_bounds[0, 0], w_bounds[0, 2], w_index)
+        _finish_tick(st, pose, w_segs, w_bounds, w_index, w_ramps, w_cfg, faults, noise[i, row], rec, i,
+                     presses, 0)
         st[S_ANCX], st[S_ANCY], st[S_ANCZ], st[S_ANCT] = st[S_X], st[S_Y], st[S_Z], 0.0
 
 
 @njit(cache=True)
 def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
-            segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
-            faults: np.ndarray, noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray,
-            tick: int) -> int:
+            all_segs: np.ndarray, all_bounds: np.ndarray, all_index: np.ndarray, all_ramps: np.ndarray,
+            all_cfg: np.ndarray, worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray,
+            noise: np.ndarray, row: int, rec: np.ndarray, presses: np.ndarray, tick: int,
+            pose: np.ndarray) -> int:
     """One control period for every running robot, after the controller's step on the inputs of
-    ``tick``; fills the inputs of ``tick + 1``. Returns how many robots are still running."""
-    pose = np.zeros((4, 3))
-    nsub = int(cfg[C_SUB])
-    dt = cfg[C_DT]
-    dt_s = dt / nsub
-    vmax = cfg[C_VMAX] / 1000.0
+    ``tick``; fills the inputs of ``tick + 1``. Returns how many robots are still running.
+
+    The robots may be in different worlds: ``all_*`` are the worlds' scene arrays stacked, world
+    ``w``'s rows from ``worlds[w, W_*]`` to ``worlds[w + 1, W_*]``, robot ``i`` in world
+    ``world_of[i]``; each robot sees only the slices of its world (views, no copies), so its results
+    are those of a batch of its world alone. ``pose``: a (4, 3) scratch array."""
+    states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
+    phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
+    all_segs, all_bounds, all_index = borrowed(all_segs), borrowed(all_bounds), borrowed(all_index)
+    all_ramps, all_cfg, worlds = borrowed(all_ramps), borrowed(all_cfg), borrowed(worlds)
+    faults, presses = borrowed(faults), borrowed(presses)
     running = 0
-    terrain = has_terrain(cfg)
+    current = -1
+    segs, bounds, index, ramps, cfg = all_segs, all_bounds, all_index, all_ramps, all_cfg
+    nsub, dt, dt_s, vmax, terrain = 1, 0.0, 0.0, 0.0, False
     for i in range(states.shape[0]):
         st = states[i]
         if st[S_OUT] != RUNNING:
             active[i] = False
             continue
+        w = world_of[i]
+        if w != current:  # robots of one world are usually neighbours: slice once per run of them
+            current = w
+            segs = all_segs[worlds[w, W_SEGS]:worlds[w + 1, W_SEGS]]
+            bounds = all_bounds[worlds[w, W_BOUNDS]:worlds[w + 1, W_BOUNDS]]
+            index = all_index[worlds[w, W_INDEX]:worlds[w + 1, W_INDEX]]
+            ramps = all_ramps[worlds[w, W_RAMPS]:worlds[w + 1, W_RAMPS]]
+            cfg = all_cfg[worlds[w, W_CFG]:worlds[w + 1, W_CFG]]
+            nsub = int(cfg[C_SUB])
+            dt = cfg[C_DT]
+            dt_s = dt / nsub
+            vmax = cfg[C_VMAX] / 1000.0
+            terrain = has_terrain(cfg)
         judge_phase(st, int(phases[i]), tick, cfg)
         if st[S_OUT] != RUNNING:
             active[i] = False
@@ -199,11 +237,12 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             # its centre is over ground: its support polygon is the wheels and caster on ground plus
             # the drop edge where the body's underside (15 mm clearance) rests on it, so the centre
             # leaves it exactly when it goes over the drop (change_surface: fell)
-            ground_l, ground_r, _ = wheels_on_ground(st, ramps, cfg)
-            if not ground_l:
-                sl = 0.0
-            if not ground_r:
-                sr = 0.0
+            if surf > 0 or terrain:  # on flat floor every wheel is on ground (a call costs ~40 ns)
+                ground_l, ground_r, _ = wheels_on_ground(st, ramps, cfg)
+                if not ground_l:
+                    sl = 0.0
+                if not ground_r:
+                    sr = 0.0
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
@@ -237,7 +276,11 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 st[S_IMPL] = a * (-nx * s + ny * c)
             # a contact starts with a push into the obstacle and lasts while within the slop
             st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
-            if change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
+            if surf == 0:  # the floor half of change_surface without its call
+                r = entered_ramp(ramps, st[S_U], st[S_V])
+                if r >= 0:
+                    to_ramp(st, ramps, r)
+            elif change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
                 fell = True
                 break
             if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):
@@ -267,16 +310,20 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
 
 
 class Simulator:
-    """``n`` robots in one world. Use :meth:`step` once per control period after the controller.
+    """``n`` robots in one world, or each in its own world, stepped in lockstep. Use :meth:`step`
+    once per control period after the controller.
 
+    :param world: the world of every robot, or one world per robot (a sequence of ``n`` worlds; the
+        same object may repeat): robots of different worlds are stepped in one batch (issue 9: a
+        sweep over generated worlds runs one robot per world), each with the results it has alone.
     :param seeds: one seed per robot (fault noise); ``n = len(seeds)``.
-    :param start_poses: one start pose per robot (default: the world's start pose).
+    :param start_poses: one start pose per robot (default: its world's start pose).
     :param max_time: time cap, s (outcome ``timeout``).
     """
 
-    def __init__(self, world: World, *, seeds: Sequence[int], config: SimConfig | None = None,
-                 faults: FaultProfile | str = "clean", start_poses: Sequence[StartPose] | None = None,
-                 max_time: float = 3600.0) -> None:
+    def __init__(self, world: World | Sequence[World], *, seeds: Sequence[int],
+                 config: SimConfig | None = None, faults: FaultProfile | str = "clean",
+                 start_poses: Sequence[StartPose] | None = None, max_time: float = 3600.0) -> None:
         self.config = config or SimConfig()
         self.faults = resolve(faults)
         self.seeds = [int(s) for s in seeds]
@@ -286,18 +333,42 @@ class Simulator:
         if not (isinstance(max_time, (int, float)) and math.isfinite(max_time) and max_time > 0):
             raise SimulationError(f"expected a positive number of seconds, got {max_time!r}",
                                   field="max_time")
-        poses = list(start_poses) if start_poses is not None else [world.start] * self.n
+        robot_worlds = [world] * self.n if isinstance(world, World) else list(world)
+        if len(robot_worlds) != self.n or not all(isinstance(w, World) for w in robot_worlds):
+            raise SimulationError(f"expected one world or {self.n} worlds (one per seed), got "
+                                  f"{len(robot_worlds)}", field="world")
+        #: the distinct worlds (first appearance order) and each robot's position among them
+        self.worlds: list[World] = []
+        slot: dict[int, int] = {}
+        for w in robot_worlds:
+            if id(w) not in slot:
+                slot[id(w)] = len(self.worlds)
+                self.worlds.append(w)
+        self.world_of = np.array([slot[id(w)] for w in robot_worlds], dtype=np.int64)
+        poses = list(start_poses) if start_poses is not None else [w.start for w in robot_worlds]
         if len(poses) != self.n:
             raise SimulationError(f"expected {self.n} start poses, got {len(poses)}", field="start_poses")
-        self.scene: Scene = compile_scene(world, self.config)
-        # spatial index of the segments (sim.spatial), for the largest reach of a disc test
-        self.index = build_index(self.scene.segments, self.scene.seg_bounds,
-                                 BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range))
         self.max_ticks = int(math.ceil(max_time / self.config.dt - 1e-9))
-        self.cfg = self.config.kernel_array(max_ticks=self.max_ticks)
-        if world.terrain is not None:  # mesh terrain rides after the settings (sim.terrain)
-            self.cfg = np.concatenate([self.cfg, world.terrain.kernel_block(
-                self.config.wall_sensor_height, self.config.body_clearance)])
+        self.scenes: list[Scene] = [compile_scene(w, self.config) for w in self.worlds]
+        #: the first world's scene (the only one of a one-world batch)
+        self.scene: Scene = self.scenes[0]
+        parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+        for w, scene in zip(self.worlds, self.scenes, strict=True):
+            # spatial index of the segments (sim.spatial), for the largest reach of a disc test
+            index = build_index(scene.segments, scene.seg_bounds,
+                                BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range))
+            cfg = self.config.kernel_array(max_ticks=self.max_ticks)
+            if w.terrain is not None:  # mesh terrain rides after the settings (sim.terrain)
+                cfg = np.concatenate([cfg, w.terrain.kernel_block(self.config.wall_sensor_height,
+                                                                  self.config.body_clearance)])
+            parts.append((scene.segments, scene.seg_bounds, index, scene.ramps, cfg))
+        # the worlds' arrays stacked, world w's rows from offsets[w] to offsets[w + 1] (columns W_*)
+        sizes = np.array([[len(a) for a in part] for part in parts], dtype=np.int64)
+        self.world_offsets = np.zeros((len(parts) + 1, 5), dtype=np.int64)
+        self.world_offsets[1:] = np.cumsum(sizes, axis=0)
+        segs, bounds, index, ramps, cfg = (np.ascontiguousarray(np.concatenate([p[k] for p in parts]))
+                                           for k in range(5))
+        self.segments, self.seg_bounds, self.index, self.ramps, self.cfg = segs, bounds, index, ramps, cfg
         self.fault_array = self.faults.as_array()
         self.presses = self.config.press_intervals()
         self.noise = NoiseSource(self.seeds, enabled=not self.faults.is_clean,
@@ -311,8 +382,16 @@ class Simulator:
         self.inputs = empty_inputs(self.n)
         self.tick = 0
         self.running = self.n
-        initialize(self.state, self.scene.segments, self.scene.seg_bounds, self.index, self.scene.ramps,
-                   self.cfg, self.fault_array, self.noise.block, self.noise.take(), self.inputs, self.presses)
+        self._pose = np.zeros((4, 3))  # the kernels' scratch 3-D pose (no allocation per tick)
+        initialize(self.state, *self.world_arrays(), self.fault_array, self.noise.block, self.noise.take(),
+                   self.inputs, self.presses, self._pose)
+
+    def world_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                    np.ndarray]:
+        """The kernels' world arguments: segments, segment bounds, spatial index, ramps, settings
+        (each the worlds' rows stacked), the world offsets and each robot's world."""
+        return (self.segments, self.seg_bounds, self.index, self.ramps, self.cfg, self.world_offsets,
+                self.world_of)
 
     @property
     def time(self) -> float:
@@ -321,31 +400,29 @@ class Simulator:
     def step(self, left: np.ndarray, right: np.ndarray, phases: np.ndarray) -> int:
         """Advance one control period with the wheel commands and phases the controller gave for the
         current inputs; returns how many robots are still running."""
-        self.running = advance(self.state, self.active, left, right, phases, self.scene.segments,
-                               self.scene.seg_bounds, self.index, self.scene.ramps, self.cfg,
+        self.running = advance(self.state, self.active, left, right, phases, *self.world_arrays(),
                                self.fault_array, self.noise.block, self.noise.take(), self.inputs,
-                               self.presses, self.tick)
+                               self.presses, self.tick, self._pose)
         self.tick += 1
         return self.running
 
     def step_many(self, loop: Callable[..., tuple[int, int, int]], controller_args: tuple[Any, ...]) -> int:
         """Advance up to one noise block of control periods with a controller that runs inside a numba
         kernel: the same ticks as alternating ``controller.step`` and :meth:`step`, without a Python
-        round trip per tick. ``loop(*controller_args, states, active, segments, seg_bounds, ramps,
-        cfg, faults, noise, row, inputs, presses, tick, row_step, ticks)`` (``controller_args`` end
-        with the ``left, right, phases`` buffers the controller writes and :func:`advance` reads)
-        steps the controller on the current inputs, then :func:`advance`, per tick, and returns
-        ``(ticks done, robots running, controller status)``; it stops early when no robot is running
-        or the controller reports a non-zero status (that tick is then not advanced).
+        round trip per tick. ``loop(*controller_args, states, active, *world_arrays, faults, noise,
+        row, inputs, presses, tick, pose, row_step, ticks)`` (``controller_args`` end with the ``left,
+        right, phases`` buffers the controller writes and :func:`advance` reads; ``world_arrays`` as
+        :meth:`world_arrays`) steps the controller on the current inputs, then :func:`advance`, per
+        tick, and returns ``(ticks done, robots running, controller status)``; it stops early when no
+        robot is running or the controller reports a non-zero status (that tick is then not advanced).
         Returns the controller status (0 = fine)."""
         noise = self.noise
         row0 = noise.take()
         # a clean profile reads row 0 forever; 256 ticks per call keep progress reports coming
         ticks, row_step = (BLOCK - row0, 1) if noise.enabled else (BLOCK, 0)
-        done, running, code = loop(*controller_args, self.state, self.active, self.scene.segments,
-                                   self.scene.seg_bounds, self.index, self.scene.ramps, self.cfg,
-                                   self.fault_array,
-                                   noise.block, row0, self.inputs, self.presses, self.tick, row_step, ticks)
+        done, running, code = loop(*controller_args, self.state, self.active, *self.world_arrays(),
+                                   self.fault_array, noise.block, row0, self.inputs, self.presses, self.tick,
+                                   self._pose, row_step, ticks)
         if noise.enabled:
             noise.row = row0 + done
         if done:

@@ -127,20 +127,30 @@ def floor_clear(state: np.ndarray, ramps: np.ndarray, segs: np.ndarray, lo: int,
 
 
 @njit(cache=True)
+def entered_ramp(ramps: np.ndarray, x: float, y: float) -> int:
+    """The first enterable ramp whose footprint holds the floor point (x, y), or −1 (the floor half of
+    :func:`change_surface`; scalars and 2-D indexing only, no row views: a row view costs two atomic
+    reference-count updates, as much as the test itself)."""
+    for r in range(ramps.shape[0]):
+        dx, dy = x - ramps[r, R_ORIGIN], y - ramps[r, R_ORIGIN + 1]
+        u = ramps[r, R_INV] * dx + ramps[r, R_INV + 1] * dy
+        v = ramps[r, R_INV + 2] * dx + ramps[r, R_INV + 3] * dy
+        if (ramps[r, R_UENTRY] + v * ramps[r, R_USLOPE] <= u <= ramps[r, R_LEN]
+                and 0.0 <= v <= ramps[r, R_WID] and ramps[r, R_ENTER] > 0):
+            return r
+    return -1
+
+
+@njit(cache=True)
 def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: np.ndarray, lo: int,
                    hi: int, index: np.ndarray) -> bool:
     """Apply floor↔ramp transitions (``segs[lo:hi]``: the floor's ``COLLIDE`` rows, see
     :func:`floor_clear`); returns True when the centre is over a drop (the robot fell)."""
     surf = int(state[S_SURF])
     if surf == 0:
-        for r in range(ramps.shape[0]):
-            ramp = ramps[r]
-            dx, dy = state[S_U] - ramp[R_ORIGIN], state[S_V] - ramp[R_ORIGIN + 1]
-            u = ramp[R_INV] * dx + ramp[R_INV + 1] * dy
-            v = ramp[R_INV + 2] * dx + ramp[R_INV + 3] * dy
-            if entry_u(ramp, v) <= u <= ramp[R_LEN] and 0.0 <= v <= ramp[R_WID] and ramp[R_ENTER] > 0:
-                to_ramp(state, ramps, r)
-                return False
+        r = entered_ramp(ramps, state[S_U], state[S_V])
+        if r >= 0:
+            to_ramp(state, ramps, r)
         return False
     ramp = ramps[surf - 1]
     u, v = state[S_U], state[S_V]

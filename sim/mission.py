@@ -1,4 +1,4 @@
-"""Running missions: a batch of seeded runs of one controller kind in one world.
+"""Running missions: a batch of seeded runs of one controller kind in one world (or one world per run).
 
 Seeds decide everything random: robot ``i`` of a batch draws its sensor faults from ``seeds[i]``,
 and controllers with a ``reseed(seeds)`` method (optional, e.g. :class:`~sim.bounce.BounceController`)
@@ -52,13 +52,16 @@ class MissionResult:
                 "ticks": self.ticks, "detail": self.detail}
 
 
-def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
+def run_missions(world: World | Sequence[World], controller: Controller, *, seeds: Sequence[int],
                  config: SimConfig | None = None,
                  faults: FaultProfile | str = "clean", max_time: float = 3600.0,
                  start_poses: Sequence[StartPose] | None = None, record: bool = False,
                  progress: Callable[[float], None] | None = None,
                  stop: Callable[[], bool] | None = None) -> list[MissionResult]:
     """Run ``len(seeds)`` missions in lockstep, robot ``i`` controlled by ``controller``'s robot ``i``.
+
+    :param world: the world of every robot, or one world per seed (robots of different worlds in one
+        batch, see :class:`~sim.engine.Simulator`; each result is the one its world alone gives).
 
     :param progress: called now and then with the fraction of ``max_time`` simulated.
     :param stop: asked before every tick (e.g. "was SIGINT received?"); when it answers true the
@@ -129,7 +132,8 @@ def run_missions(world: World, controller: Controller, *, seeds: Sequence[int],
         trace = None
         if recorder is not None:
             trace = recorder.trace(i, {
-                "world": world.name, "seed": seed, "controller": type(controller).__name__,
+                "world": sim.worlds[int(sim.world_of[i])].name, "seed": seed,
+                "controller": type(controller).__name__,
                 "params": getattr(controller, "params", None), "faults": profile.to_dict(),
                 "config": config.to_dict(), "outcome": outcome, "dt": config.dt,
                 "interrupted": interrupted})

@@ -1,0 +1,336 @@
+"""Where a robot-tick goes: ns per robot-tick of each piece of the simulator's step (issue 9, "Speed of
+the step"), timed on robot states recorded in a real closed-loop run.
+
+A batch of ``--robots`` NHC1 robots (C controller, thesis faults) runs to ``--at`` seconds; the running
+robots' states, inputs and wheel commands are the inputs every piece is then timed on, each piece
+called ``--reps`` times over all of them in a numba loop (so only the piece itself is measured):
+
+* the whole :func:`sim.engine.advance` (one control period, on copies of the states), the C
+  controller's ``hc_step_batch`` and the noise block refill (per robot-tick);
+* the sensor model (:func:`sim.sensors.sense`) and its parts: wall IR ray, bumper scan, cliff and
+  wheel-drop probes;
+* the sub-step physics parts: wheel travel, wheels on ground, body push-out, surface change;
+* the 3-D frame, the referee (phase and motion).
+
+The parts do not add up exactly to the whole (loop and call overhead, branches the recorded states do
+not take). Figures are printed, never asserted. Run: ``python benchmarks/step_profile.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import math
+import sys
+import time
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from sim.borrow import borrowed
+from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
+from sim.contacts import ray_cast, resolve_xy, touch_scan
+from sim.controllers import create_controller
+from sim.engine import Simulator, advance, wheels_on_ground
+from sim.kinematics import S_H, S_OUT, S_SURF, S_U, S_V, S_VL, change_surface, frame, wheel_travel
+from sim.referee import RUNNING, judge_motion, judge_phase
+from sim.robot import WALL_SENSOR_RANGE
+from sim.sensors import CLIFF_F, CLIFF_L, F_BUMPR, WHEEL_F, WHEEL_L, drop_depth, sense
+from sim.world.builtin import load_world
+
+
+@njit
+def _time_sense(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+                ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray,
+                reps: int) -> float:
+    states, segs, bounds, index = borrowed(states), borrowed(segs), borrowed(bounds), borrowed(index)
+    ramps, cfg, faults, noise = borrowed(ramps), borrowed(cfg), borrowed(faults), borrowed(noise)
+    rec = borrowed(rec)
+    pose = np.zeros((4, 3))
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            c, s = frame(states[i], ramps, pose)
+            sense(states[i], pose, segs, bounds, index, ramps, cfg, faults, noise[i, 0], rec, i, 0, 0, c, s)
+            acc += rec[i]["wallSignal"]
+    return acc
+
+
+@njit
+def _time_frame(states: np.ndarray, ramps: np.ndarray, reps: int) -> float:
+    states, ramps = borrowed(states), borrowed(ramps)
+    pose = np.zeros((4, 3))
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            c, s = frame(states[i], ramps, pose)
+            acc += c + pose[0, 2]
+    return acc
+
+
+@njit
+def _time_ray(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+              reps: int) -> float:
+    states, segs, bounds, index = borrowed(states), borrowed(segs), borrowed(bounds), borrowed(index)
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            st = states[i]
+            surf = int(st[S_SURF])
+            c, s = math.cos(st[S_H]), math.sin(st[S_H])
+            ox, oy = st[S_U] - s * 0.04, st[S_V] + c * 0.04
+            dx, dy = (c + s) * 0.7071067811865476, (s - c) * 0.7071067811865476
+            t = ray_cast(ox, oy, dx, dy, segs, bounds[surf, 1], bounds[surf, 3], WALL_SENSOR_RANGE, index,
+                         2 * surf + 1)
+            acc += min(t, 9.0)
+    return acc
+
+
+@njit
+def _time_trig(states: np.ndarray, reps: int) -> float:
+    states = borrowed(states)
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            acc += math.cos(states[i, S_H]) + math.sin(states[i, S_H])
+    return acc
+
+
+@njit
+def _time_touch(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, cfg: np.ndarray,
+                faults: np.ndarray, reps: int) -> float:
+    states, segs, bounds, index = borrowed(states), borrowed(segs), borrowed(bounds), borrowed(index)
+    cfg, faults = borrowed(cfg), borrowed(faults)
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            st = states[i]
+            surf = int(st[S_SURF])
+            c, s = math.cos(st[S_H]), math.sin(st[S_H])
+            left, right, behind = touch_scan(st[S_U], st[S_V], c, s, segs, bounds[surf, 0], bounds[surf, 2],
+                                             cfg[C_BOTH], faults[F_BUMPR], index, 2 * surf)
+            acc += left + right + behind
+    return acc
+
+
+@njit
+def _time_probes(states: np.ndarray, ramps: np.ndarray, reps: int) -> float:
+    """The 4 cliff and 3 wheel-drop depth probes of sense (ramp geometry, no mesh terrain)."""
+    states, ramps = borrowed(states), borrowed(ramps)
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            st = states[i]
+            surf = int(st[S_SURF])
+            c, s = math.cos(st[S_H]), math.sin(st[S_H])
+            px, py = st[S_U], st[S_V]
+            for k in range(4):
+                acc += drop_depth(surf, ramps, px + c * CLIFF_F[k] - s * CLIFF_L[k],
+                                  py + s * CLIFF_F[k] + c * CLIFF_L[k])
+            for k in range(3):
+                acc += drop_depth(surf, ramps, px + c * WHEEL_F[k] - s * WHEEL_L[k],
+                                  py + s * WHEEL_F[k] + c * WHEEL_L[k])
+    return acc
+
+
+@njit
+def _time_wheels(states: np.ndarray, left: np.ndarray, cfg: np.ndarray, reps: int) -> float:
+    states, left, cfg = borrowed(states), borrowed(left), borrowed(cfg)
+    acc = 0.0
+    dt_s = cfg[C_DT] / cfg[C_SUB]
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            vl, sl = wheel_travel(states[i, S_VL], left[i] / 1000.0, cfg[C_ACC], dt_s)
+            vr, sr = wheel_travel(states[i, S_VL], -left[i] / 1000.0, cfg[C_ACC], dt_s)
+            acc += sl + sr + vl + vr
+    return acc
+
+
+@njit
+def _time_ground(states: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, reps: int) -> float:
+    states, ramps, cfg = borrowed(states), borrowed(ramps), borrowed(cfg)
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            a, b, c = wheels_on_ground(states[i], ramps, cfg)
+            acc += a + b + c
+    return acc
+
+
+@njit
+def _time_push(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+               reps: int) -> float:
+    states, segs, bounds, index = borrowed(states), borrowed(segs), borrowed(bounds), borrowed(index)
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            st = states[i]
+            surf = int(st[S_SURF])
+            mx, my = 0.0015 * math.cos(st[S_H]), 0.0015 * math.sin(st[S_H])
+            contact, approach, nx, ny, x1, y1 = resolve_xy(st[S_U] + mx, st[S_V] + my, segs, bounds[surf, 0],
+                                                           bounds[surf, 2], mx, my, index, 2 * surf)
+            acc += x1 + approach
+    return acc
+
+
+@njit
+def _time_surface(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
+                  ramps: np.ndarray, cfg: np.ndarray, reps: int) -> float:
+    """change_surface on a scratch copy of each row (it may move the robot between surfaces)."""
+    states, segs, bounds, index = borrowed(states), borrowed(segs), borrowed(bounds), borrowed(index)
+    ramps, cfg = borrowed(ramps), borrowed(cfg)
+    acc = 0.0
+    row = np.zeros(states.shape[1])
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            row[:] = states[i]
+            acc += change_surface(row, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index)
+    return acc
+
+
+@njit
+def _time_copy(states: np.ndarray, reps: int) -> float:
+    states = borrowed(states)
+    row = np.zeros(states.shape[1])
+    acc = 0.0
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            row[:] = states[i]
+            acc += row[0]
+    return acc
+
+
+@njit
+def _time_referee(states: np.ndarray, phases: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, tick: int,
+                  reps: int) -> float:
+    states, phases, ramps, cfg = borrowed(states), borrowed(phases), borrowed(ramps), borrowed(cfg)
+    acc = 0.0
+    row = np.zeros(states.shape[1])
+    for _ in range(reps):
+        for i in range(states.shape[0]):
+            row[:] = states[i]
+            judge_phase(row, int(phases[i]), tick, cfg)
+            judge_motion(row, ramps, False, False, tick + 1, cfg)
+            acc += row[S_OUT]
+    return acc
+
+
+@njit
+def _time_advance(pool: np.ndarray, states: np.ndarray, active: np.ndarray, left: np.ndarray,
+                  right: np.ndarray, phases: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
+                  index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, worlds: np.ndarray,
+                  world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray,
+                  presses: np.ndarray, tick: int, pose: np.ndarray, reps: int) -> float:
+    """One advance per rep, each on a fresh copy of the recorded states (the copy is timed apart)."""
+    pool, states, active, left = borrowed(pool), borrowed(states), borrowed(active), borrowed(left)
+    right, phases, segs, bounds = borrowed(right), borrowed(phases), borrowed(segs), borrowed(bounds)
+    index, ramps, cfg, worlds = borrowed(index), borrowed(ramps), borrowed(cfg), borrowed(worlds)
+    world_of, faults, noise, rec = borrowed(world_of), borrowed(faults), borrowed(noise), borrowed(rec)
+    presses, pose = borrowed(presses), borrowed(pose)
+    acc = 0.0
+    for _ in range(reps):
+        states[:] = pool
+        active[:] = True
+        acc += advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds, world_of,
+                       faults, noise, 0, rec, presses, tick, pose)
+    return acc
+
+
+@njit
+def _time_pool_copy(pool: np.ndarray, states: np.ndarray, active: np.ndarray, reps: int) -> float:
+    pool, states, active = borrowed(pool), borrowed(states), borrowed(active)
+    acc = 0.0
+    for _ in range(reps):
+        states[:] = pool
+        active[:] = True
+        acc += states[0, 0]
+    return acc
+
+
+def record(robots: int, at: float) -> tuple[Simulator, Any, np.ndarray]:
+    """A simulator of ``robots`` NHC1 robots run to ``at`` s with the C controller, and the controller."""
+    world = load_world("nhc1")
+    sim = Simulator(world, seeds=list(range(robots)), faults="thesis", max_time=3600.0)
+    controller = create_controller("c", n=robots)
+    while sim.time < at and sim.running:
+        controller.step_closed_loop(sim)
+    keep = sim.state[:, S_OUT] == RUNNING
+    return sim, controller, keep
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robots", type=int, default=256)
+    ap.add_argument("--at", type=float, default=120.0, help="simulated seconds before recording")
+    ap.add_argument("--reps", type=int, default=400)
+    args = ap.parse_args()
+    sim, controller, keep = record(args.robots, args.at)
+    states = np.ascontiguousarray(sim.state[keep])
+    n = states.shape[0]
+    on_ramp = int((states[:, S_SURF] > 0).sum())
+    segs, bounds, index, ramps, cfg = sim.segments, sim.seg_bounds, sim.index, sim.ramps, sim.cfg
+    faults = sim.fault_array
+    noise = np.ascontiguousarray(sim.noise.block[keep])
+    rec = np.ascontiguousarray(sim.inputs[keep])
+    left = controller.outputs["leftWheelSpeed"][keep].astype(np.float64)
+    right = controller.outputs["rightWheelSpeed"][keep].astype(np.float64)
+    phases = controller.outputs["phase"][keep].copy()
+    reps = args.reps
+    scratch = states.copy()
+    active = np.ones(n, dtype=np.bool_)
+    print(f"{n} running NHC1 robots at {sim.time:.0f} s ({on_ramp} on the ramp), thesis faults, "
+          f"{reps} repetitions; ns per robot-tick:")
+
+    def timed(fn: Any, *a: Any) -> float:
+        fn(*a[:-1], 1)  # compile
+        t0 = time.process_time()
+        fn(*a)
+        return (time.process_time() - t0) / (reps * n) * 1e9
+
+    copy = timed(_time_pool_copy, states, scratch, active, reps)
+    rows: list[tuple[str, float]] = []
+    whole = timed(_time_advance, states, scratch, active, left, right, phases, segs, bounds, index, ramps,
+                  cfg, sim.world_offsets, sim.world_of[keep], faults, noise, rec, sim.presses, sim.tick,
+                  np.zeros((4, 3)), reps) - copy
+    rows.append(("advance (whole control period, excl. controller)", whole))
+    # the C controller's batch step on the recorded inputs (instances keep evolving: a fair average)
+    lib = controller.library
+    inputs = np.ascontiguousarray(sim.inputs)
+    mask = np.ones(sim.n, dtype=np.uint8)
+    outputs = controller.outputs
+    p = ctypes.c_void_p
+    args_c = (p(controller.instances.ctypes.data), p(inputs.ctypes.data), p(mask.ctypes.data),
+              p(outputs.ctypes.data), sim.n)
+    t0 = time.process_time()
+    for _ in range(reps):
+        lib.hc_step_batch(*args_c)
+    rows.append(("C hc_step_batch (through ctypes)", (time.process_time() - t0) / (reps * sim.n) * 1e9))
+    t0 = time.process_time()
+    blocks = max(1, reps // 20)
+    for _ in range(blocks):
+        sim.noise.refill()
+    rows.append(("noise block refill (numpy Generator + lfilter)",
+                 (time.process_time() - t0) / (blocks * sim.n * sim.noise.block.shape[1]) * 1e9))
+    rows.append(("sense (3-D frame + all sensors)",
+                 timed(_time_sense, states, segs, bounds, index, ramps, cfg, faults, noise, rec, reps)))
+    rows.append(("  3-D frame alone", timed(_time_frame, states, ramps, reps)))
+    rows.append(("  wall IR ray cast", timed(_time_ray, states, segs, bounds, index, reps)))
+    rows.append(("  bumper scan", timed(_time_touch, states, segs, bounds, index, cfg, faults, reps)))
+    rows.append(("  4 cliff + 3 wheel-drop probes", timed(_time_probes, states, ramps, reps)))
+    rows.append(("  cos + sin of the heading", timed(_time_trig, states, reps)))
+    rows.append(("physics: wheel travel (both wheels)", timed(_time_wheels, states, left, cfg, reps)))
+    rows.append(("physics: wheels on ground", timed(_time_ground, states, ramps, cfg, reps)))
+    rows.append(("physics: body push-out (resolve_xy)", timed(_time_push, states, segs, bounds, index, reps)))
+    row_copy = timed(_time_copy, states, reps)
+    rows.append(("physics: change_surface",
+                 timed(_time_surface, states, segs, bounds, index, ramps, cfg, reps) - row_copy))
+    rows.append(("referee (judge_phase + judge_motion)",
+                 timed(_time_referee, states, phases, ramps, cfg, sim.tick, reps) - row_copy))
+    for name, ns in rows:
+        print(f"  {name:<52} {ns:8.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
