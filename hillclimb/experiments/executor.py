@@ -20,7 +20,7 @@ from typing import Any
 from hillclimb.errors import ExperimentError
 from hillclimb.experiments.spec import ExperimentSpec
 from hillclimb.experiments.store import ResultStore
-from hillclimb.experiments.tasks import MissionTask, run_task
+from hillclimb.experiments.tasks import MissionTask, group_tasks, run_task_group
 
 
 @dataclass(frozen=True)
@@ -159,10 +159,13 @@ def run_sweep(
                 else open_executor(workers=workers, scheduler=scheduler, dask_local=dask_local) as running,
                 _progress_bar(progress, total=total, completed=skipped, name=spec.name) as advance,
             ):
-                futures: dict[Future[Any], MissionTask] = {running.submit(run_task, t): t for t in tasks}
+                # tasks differing only in world share a batch of spec.batch runs (robots of different
+                # worlds, issue 9); resuming redoes at most the groups that were running
+                futures: dict[Future[Any], tuple[MissionTask, ...]] = {
+                    running.submit(run_task_group, g): g for g in group_tasks(tasks, robots=spec.batch)}
                 for fut in as_completed(futures):
                     ran += store.add_runs(fut.result())
-                    advance(len(futures[fut].seeds))
+                    advance(sum(len(t.seeds) for t in futures[fut]))
     return SweepSummary(spec.hash, total, skipped, ran, time.perf_counter() - t0)
 
 

@@ -3,7 +3,8 @@ in the simulator's batch mode (issue 6: batching keeps scheduling overhead small
 
 A task is a small frozen dataclass (picklable for process pools and Dask); :func:`run_task` is a plain
 module-level function, so any ``concurrent.futures`` executor can run it. Each run depends only on
-(spec, setting, world, seed), never on which other seeds share its batch.
+(spec, setting, world, seed), never on which other seeds share its batch; tasks that differ only in
+world run as one batch of robots of different worlds (:func:`group_tasks`, issue 9).
 """
 
 from __future__ import annotations
@@ -156,7 +157,81 @@ def run_task(task: MissionTask) -> list[dict[str, Any]]:
     """
     t0 = time.perf_counter()
     results = run_missions_of(task)
-    per_run = (time.perf_counter() - t0) / max(1, len(results))
+    return task_rows(task, results, (time.perf_counter() - t0) / max(1, len(results)))
+
+
+def _group_key(task: MissionTask) -> str:
+    """Everything of a task but its world and seeds (as text: ``sim`` values need not be hashable):
+    tasks with the same key can share a batch."""
+    return repr((task.spec_hash, task.controller, task.chart, task.contracts, task.setting, task.faults,
+                 task.position_sd, task.heading_sd_deg, task.max_time, task.sim))
+
+
+def group_tasks(tasks: list[MissionTask], *, robots: int) -> list[tuple[MissionTask, ...]]:
+    """Join tasks that differ only in world (and seeds) into groups of at most ``robots`` runs (the
+    sweep passes the spec's ``batch``: a batch may now hold robots of several worlds), in order of
+    each group's first task; a task with more runs stays alone. A group runs as one batch
+    (:func:`run_task_group`; issue 9: a sweep over generated worlds has one run per world and task,
+    which made every batch one robot)."""
+    groups: list[list[MissionTask]] = []
+    filling: dict[str, tuple[list[MissionTask], int]] = {}
+    for task in tasks:
+        key = _group_key(task)
+        group, size = filling.get(key, (None, 0))
+        if group is None or size + len(task.seeds) > robots:
+            group, size = [], 0
+            groups.append(group)
+        group.append(task)
+        filling[key] = (group, size + len(task.seeds))
+    return [tuple(g) for g in groups]
+
+
+def run_task_group(tasks: tuple[MissionTask, ...]) -> list[dict[str, Any]]:
+    """Run a group of :func:`group_tasks` as one batch and return the rows of all its tasks — the rows
+    :func:`run_task` gives for each (a robot's results never depend on its batch, whatever the world
+    of the others), but ``run_time``, the group's wall time per run.
+
+    A controller error ends every run of its batch (:func:`sim.mission.run_missions`), so a group with
+    an ``error`` run is run again task by task: its rows are then exactly those of ungrouped tasks."""
+    if len(tasks) == 1:
+        return run_task(tasks[0])
+    from sim.controllers import create_controller
+    from sim.mission import run_missions
+
+    t0 = time.perf_counter()
+    first = tasks[0]
+    worlds: list[Any] = []
+    poses: list[Any] = []
+    seeds: list[int] = []
+    for task in tasks:
+        world = load_task_world(task.world)
+        worlds += [world] * len(task.seeds)
+        poses += _start_poses(task, world) or [world.start] * len(task.seeds)
+        seeds += task.seeds
+    config, profile = sim_of(first)
+    controller = create_controller(
+        first.controller,
+        n=len(seeds),
+        chart=None if first.chart is None else Path(first.chart),
+        params=controller_params(first.setting),
+        contracts=first.contracts,
+        seed=0,
+    )
+    results = run_missions(worlds, controller, seeds=seeds, config=config, faults=profile,
+                           max_time=first.max_time, start_poses=poses)
+    if any(r.outcome == "error" for r in results):
+        return [row for task in tasks for row in run_task(task)]
+    per_run = (time.perf_counter() - t0) / len(results)
+    rows: list[dict[str, Any]] = []
+    k = 0
+    for task in tasks:
+        rows += task_rows(task, results[k:k + len(task.seeds)], per_run)
+        k += len(task.seeds)
+    return rows
+
+
+def task_rows(task: MissionTask, results: list[Any], per_run: float) -> list[dict[str, Any]]:
+    """The result rows of a task's runs (``per_run``: wall time per run, s)."""
     hc, sismic, numpy = _versions()
     rows = []
     for seed, r in zip(task.seeds, results, strict=True):
