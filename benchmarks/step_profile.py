@@ -248,9 +248,12 @@ def _time_pool_copy(pool: np.ndarray, states: np.ndarray, active: np.ndarray, re
     return acc
 
 
-def record(robots: int, at: float) -> tuple[Simulator, Any, np.ndarray]:
-    """A simulator of ``robots`` NHC1 robots run to ``at`` s with the C controller, and the controller."""
-    world = load_world("nhc1")
+def record(robots: int, at: float, generated: bool) -> tuple[Simulator, Any, np.ndarray]:
+    """A simulator of ``robots`` NHC1 robots (or each in its own generated world) run to ``at`` s with
+    the C controller, the controller, and which robots are still running."""
+    from sim.world.generate import generate_world
+
+    world: Any = [generate_world(seed=s) for s in range(robots)] if generated else load_world("nhc1")
     sim = Simulator(world, seeds=list(range(robots)), faults="thesis", max_time=3600.0)
     controller = create_controller("c", n=robots)
     while sim.time < at and sim.running:
@@ -264,8 +267,11 @@ def main() -> int:
     ap.add_argument("--robots", type=int, default=256)
     ap.add_argument("--at", type=float, default=120.0, help="simulated seconds before recording")
     ap.add_argument("--reps", type=int, default=400)
+    ap.add_argument("--generated", action="store_true",
+                    help="each robot in its own generated world, one multi-world batch (only the whole "
+                         "step, the C step and the noise are timed)")
     args = ap.parse_args()
-    sim, controller, keep = record(args.robots, args.at)
+    sim, controller, keep = record(args.robots, args.at, args.generated)
     states = np.ascontiguousarray(sim.state[keep])
     n = states.shape[0]
     on_ramp = int((states[:, S_SURF] > 0).sum())
@@ -279,7 +285,8 @@ def main() -> int:
     reps = args.reps
     scratch = states.copy()
     active = np.ones(n, dtype=np.bool_)
-    print(f"{n} running NHC1 robots at {sim.time:.0f} s ({on_ramp} on the ramp), thesis faults, "
+    where = "generated-world" if args.generated else "NHC1"
+    print(f"{n} running {where} robots at {sim.time:.0f} s ({on_ramp} on the ramp), thesis faults, "
           f"{reps} repetitions; ns per robot-tick:")
 
     def timed(fn: Any, *a: Any) -> float:
@@ -312,6 +319,10 @@ def main() -> int:
         sim.noise.refill()
     rows.append(("noise block refill (numpy Generator + lfilter)",
                  (time.process_time() - t0) / (blocks * sim.n * sim.noise.block.shape[1]) * 1e9))
+    if args.generated:  # the pieces below index one world's arrays
+        for name, ns in rows:
+            print(f"  {name:<52} {ns:8.1f}")
+        return 0
     rows.append(("sense (3-D frame + all sensors)",
                  timed(_time_sense, states, segs, bounds, index, ramps, cfg, faults, noise, rec, reps)))
     rows.append(("  3-D frame alone", timed(_time_frame, states, ramps, reps)))

@@ -3,7 +3,10 @@
 1. batched simulator + C controller in NHC1 (``--robots`` robots, thesis faults, ``--time`` s) —
    goal ≥ 5 M robot-ticks/s per core;
 2. generated worlds, one robot each (thesis faults, cap ``--cap`` s), C controller — goal ≥ 2 M
-   robot-ticks/s per core; each world is its own batch of one robot (what the sweep executor does);
+   robot-ticks/s per core; ``--group`` robots of different worlds per batch, the controller made once
+   per batch (what the sweep executor does for a spec with ``batch: GROUP``; ``--group 1``: each world
+   its own batch, as before issue 9's multi-world batches). A checkout without multi-world batches
+   (``--baseline``) runs each world alone and makes the controller per world;
 3. one C mission in NHC1 vs the same sismic mission (same process, same seed, ``--mission-time`` s;
    their results are checked equal) — goal ≥ 150×.
 
@@ -28,6 +31,15 @@ from typing import Any
 REPO = Path(__file__).resolve().parent.parent
 
 
+def _multi_world() -> bool:
+    """Whether this checkout's simulator steps robots of different worlds in one batch."""
+    import inspect
+
+    from sim.engine import Simulator
+
+    return "Sequence[World]" in str(inspect.signature(Simulator.__init__).parameters["world"].annotation)
+
+
 def figures(args: argparse.Namespace) -> dict[str, Any]:
     from sim.controllers import create_controller
     from sim.mission import run_missions
@@ -43,16 +55,20 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
     cpu = time.process_time() - t0
     out["batch"] = (sum(r.ticks for r in res), cpu)
     ticks, cpu, setup = 0, 0.0, 0.0
-    for seed in range(args.worlds):
-        world = generate_world(seed=seed)
+    worlds = [generate_world(seed=seed) for seed in range(args.worlds)]
+    group = args.group if _multi_world() else 1
+    for lo in range(0, args.worlds, group):
+        chunk = worlds[lo:lo + group]
+        seeds = list(range(lo, lo + len(chunk)))
         t0 = time.process_time()
-        controller = create_controller("c", n=1)  # the sweep executor makes one per task
+        controller = create_controller("c", n=len(chunk))  # the sweep executor makes one per batch
         t1 = time.process_time()
-        (r,) = run_missions(world, controller, seeds=[seed], faults="thesis", max_time=args.cap)
+        res = run_missions(chunk if group > 1 else chunk[0], controller, seeds=seeds, faults="thesis",
+                           max_time=args.cap)
         cpu += time.process_time() - t1
         setup += t1 - t0
-        ticks += r.ticks
-    out["generated"] = (ticks, cpu, setup)
+        ticks += sum(r.ticks for r in res)
+    out["generated"] = (ticks, cpu, setup, group)
     mission = []
     for kind in ("c", "sismic"):
         t0 = time.process_time()
@@ -70,10 +86,13 @@ def report(label: str, f: dict[str, Any], args: argparse.Namespace) -> None:
     ticks, cpu = f["batch"]
     print(f"[{label}] 1. NHC1, {args.robots} robots, C, thesis faults, {args.time:g} s: "
           f"{ticks / cpu / 1e6:.2f} M robot-ticks/s per core (goal ≥ 5)")
-    ticks, cpu, setup = f["generated"]
-    print(f"[{label}] 2. {args.worlds} generated worlds, 1 robot each, C, thesis faults, cap {args.cap:g} s: "
-          f"{ticks / cpu / 1e6:.2f} M robot-ticks/s per core (goal ≥ 2); with the controller made per "
-          f"world ({setup / args.worlds:.2f} s each): {ticks / (cpu + setup) / 1e6:.2f} M")
+    ticks, cpu, setup, *rest = f["generated"]
+    group = rest[0] if rest else 1
+    batches = -(-args.worlds // group)
+    print(f"[{label}] 2. {args.worlds} generated worlds, 1 robot each, {group} worlds per batch, C, thesis "
+          f"faults, cap {args.cap:g} s: {ticks / cpu / 1e6:.2f} M robot-ticks/s per core (goal ≥ 2); with "
+          f"the controller made per batch ({setup / batches:.3f} s each): "
+          f"{ticks / (cpu + setup) / 1e6:.2f} M")
     ticks, c_cpu, s_cpu, same, c_setup, s_setup = f["mission"]
     print(f"[{label}] 3. one NHC1 mission ({ticks} ticks): C {c_cpu:.3f} s, sismic {s_cpu:.2f} s CPU: "
           f"C {s_cpu / c_cpu:.0f}× faster (goal ≥ 150); with making the controller (C {c_setup:.2f} s, "
@@ -86,6 +105,7 @@ def main() -> int:
     ap.add_argument("--time", type=float, default=300.0)
     ap.add_argument("--worlds", type=int, default=50)
     ap.add_argument("--cap", type=float, default=7200.0)
+    ap.add_argument("--group", type=int, default=64, help="robots of different worlds per batch (figure 2)")
     ap.add_argument("--mission-time", type=float, default=600.0)
     ap.add_argument("--baseline", type=Path, help="another checkout to measure in the same run")
     ap.add_argument("--json", action="store_true", help=argparse.SUPPRESS)  # the baseline's output
@@ -99,6 +119,7 @@ def main() -> int:
     if args.baseline:
         cmd = [sys.executable, str(Path(__file__).resolve()), "--json", "--robots", str(args.robots),
                "--time", str(args.time), "--worlds", str(args.worlds), "--cap", str(args.cap),
+               "--group", str(args.group),
                "--mission-time", str(args.mission_time)]
         env = {**os.environ, "PYTHONPATH": str(args.baseline.resolve())}
         done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False, cwd=args.baseline)

@@ -34,9 +34,11 @@ from numba import njit
 CELL = 0.25
 #: cell side of the ray's grids, m (a 4 m ray crosses a few of them)
 RAY_CELL = 0.5
-#: fewer rows than this are scanned, not indexed: the scan of a few dozen boxes is as fast as a cell
-#: walk (measured: generated worlds have ~40 floor rows and ran 9 % slower indexed, NHC1's 81 faster)
-MIN_ROWS = 48
+#: fewer rows than this are scanned, not indexed. It was 48 while every kernel call paid reference
+#: counting (generated worlds, ~40 floor rows, ran 9 % slower indexed); since the kernels borrow their
+#: arrays (sim.borrow) the index wins there too: 539 → 459 ns per robot-tick in a batch of 64 generated
+#: worlds (benchmarks/step_profile.py --generated)
+MIN_ROWS = 8
 #: widening of every listed box beyond the margin, m (far above the rounding of the cell arithmetic)
 SLACK = 1e-6
 #: how far a pushed body may move from the point its cell was looked up for, m
