@@ -171,6 +171,9 @@ class CController:
         self._call: Any = None
         self._args: tuple[ctypes.c_void_p | int, ...] = ()
         self._encoder: FrameEncoder | None = None
+        # the numba-callable batch entries, looked up on the first closed-loop step (a Path-keyed
+        # cache lookup per call cost ~10 % of a single mission's CPU)
+        self._entries: tuple[Any, Any] | None = None
 
     def _bind(self, inputs: np.ndarray, active: np.ndarray) -> bool:
         """Prepare the C call with pointers to ``inputs`` and ``active`` (the simulator refills the same
@@ -231,7 +234,9 @@ class CController:
             left, right = self.step(sim.inputs, sim.active)
             sim.step(left, right, self.phases())
             return
-        batch, stream = _kernel_entries(Path(self.library._name))
+        if self._entries is None:
+            self._entries = _kernel_entries(Path(self.library._name))
+        batch, stream = self._entries
         cs, rec_p = self.instances.ctypes.data, sim.inputs.ctypes.data
         mask_p, out_p = sim.active.ctypes.data, self.outputs.ctypes.data
         commands = (self._left, self._right, self._phase)
