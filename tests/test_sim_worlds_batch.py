@@ -90,3 +90,17 @@ def test_grouped_tasks_store_the_rows_of_each_task(tmp_path: Path) -> None:
     grouped = [_result(r) for g in groups for r in run_task_group(g)]
     alone = [_result(r) for t in tasks for r in run_task(t)]
     assert grouped == alone
+
+
+def test_one_world_per_seed_or_a_clear_error() -> None:
+    import pytest
+
+    from hillclimb.errors import SimulationError
+    from sim.engine import Simulator
+
+    nhc1 = load_world("nhc1")
+    with pytest.raises(SimulationError, match="expected one world or 3 worlds") as err:
+        Simulator([nhc1, nhc1], seeds=[1, 2, 3])
+    assert err.value.location.field == "world"
+    with pytest.raises(SimulationError, match="expected one world"):
+        Simulator([nhc1, "nhc3"], seeds=[1, 2])  # type: ignore[list-item]
