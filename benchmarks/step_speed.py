@@ -47,7 +47,12 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
     from sim.world.generate import generate_world
 
     nhc1 = load_world("nhc1")
-    run_missions(nhc1, create_controller("c", n=2), seeds=[1, 2], faults="thesis", max_time=5.0)  # warm-up
+    # warm-up (compilation excluded): the batch path (n > 1) and the single mission's OI stream path
+    run_missions(nhc1, create_controller("c", n=2), seeds=[1, 2], faults="thesis", max_time=5.0)
+    run_missions(nhc1, create_controller("c", n=1), seeds=[1], faults="thesis", max_time=5.0)
+    if _multi_world():
+        run_missions([nhc1, generate_world(seed=0)], create_controller("c", n=2), seeds=[1, 2],
+                     faults="thesis", max_time=5.0)
     out: dict[str, Any] = {}
     t0 = time.process_time()
     res = run_missions(nhc1, create_controller("c", n=args.robots), seeds=list(range(args.robots)),

@@ -230,7 +230,9 @@ class CController:
 
         :raises StreamError: the C parser rejected a frame (``sim`` stays at that tick).
         """
-        if not self._bind(sim.inputs, sim.active):  # not readable in place: one tick the plain way
+        bound = self._bound  # bound once: the simulator refills the same buffers (as in step)
+        rebind = bound is None or bound[0] is not sim.inputs or bound[1] is not sim.active
+        if rebind and not self._bind(sim.inputs, sim.active):  # not readable in place: one tick plainly
             left, right = self.step(sim.inputs, sim.active)
             sim.step(left, right, self.phases())
             return
