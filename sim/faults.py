@@ -153,8 +153,7 @@ class NoiseSource:
             self.row = 0
             return
         for i, rng in enumerate(self._rngs):
-            self.block[i, :, :4] = rng.standard_normal((BLOCK, 4))
-            self.block[i, :, 4:] = rng.random((BLOCK, 3))
+            draw_block(rng, self.block[i])
         if self.wall_corr > 0:
             self._filter_wall()
         self.row = 0
@@ -197,3 +196,16 @@ def wall_filter(block: np.ndarray, state: np.ndarray, a: float, b0: float, first
             z = x * 0.0 - y * minus_a
             block[i, t, 3] = y
         state[i] = z
+
+
+@njit(cache=True)
+def draw_block(rng: np.random.Generator, out: np.ndarray) -> None:
+    """One robot's block: ``rng.standard_normal((BLOCK, 4))`` into channels 0–3, then
+    ``rng.random((BLOCK, 3))`` into 4–6, the same values in the same order (numba's Generator runs
+    NumPy's algorithms on the same bit generator), without two temporaries per robot and block."""
+    for t in range(out.shape[0]):
+        for k in range(4):
+            out[t, k] = rng.standard_normal()
+    for t in range(out.shape[0]):
+        for k in range(4, CHANNELS):
+            out[t, k] = rng.random()

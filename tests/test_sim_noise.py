@@ -1,5 +1,6 @@
-"""The IR range noise filter (sim.faults.wall_filter) gives bit for bit what scipy's lfilter gave
-before it replaced it (issue 9, "Speed of the step": the noise must not change)."""
+"""The noise blocks drawn and filtered in numba (sim.faults.draw_block, wall_filter) are bit for bit
+what NumPy's Generator calls and scipy's lfilter gave before they replaced them (issue 9, "Speed of
+the step": the noise must not change)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ from scipy.signal import lfilter
 from sim.faults import BLOCK, CHANNELS, FaultProfile, NoiseSource
 
 
-def test_wall_filter_is_lfilter_bit_for_bit() -> None:
+def test_noise_blocks_are_numpy_draws_and_lfilter_bit_for_bit() -> None:
     profile = FaultProfile.named("thesis")
     a = profile.wall_correlation(0.015)
     seeds = list(range(40))
