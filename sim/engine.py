@@ -28,7 +28,7 @@ from hillclimb.errors import SimulationError
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP, SimConfig
 from sim.contacts import CONTACT_SLOP, resolve_xy
-from sim.faults import BLOCK, FaultProfile, NoiseSource, resolve
+from sim.faults import FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
 from sim.kinematics import (
     S_ACCF,
@@ -150,6 +150,10 @@ def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.
           _held(presses, tick, 1), c, s)
     return c, s
 
+
+#: robots × noise blocks drawn per refill (sim.faults.NoiseSource ``blocks``): a single robot draws
+#: 16 blocks (4 096 ticks) at once, a batch of 16 or more one block each
+NOISE_ROBOT_BLOCKS = 16
 
 #: columns of the world offsets (see :class:`Simulator`): where a world's rows start in the stacked
 #: segments, segment bounds, spatial index, ramps and settings vector
@@ -371,8 +375,10 @@ class Simulator:
         self.segments, self.seg_bounds, self.index, self.ramps, self.cfg = segs, bounds, index, ramps, cfg
         self.fault_array = self.faults.as_array()
         self.presses = self.config.press_intervals()
+        # small batches draw several noise blocks at once: more ticks per step_many call
         self.noise = NoiseSource(self.seeds, enabled=not self.faults.is_clean,
-                                 wall_corr=self.faults.wall_correlation(self.config.dt))
+                                 wall_corr=self.faults.wall_correlation(self.config.dt),
+                                 blocks=max(1, NOISE_ROBOT_BLOCKS // self.n))
         self.state = np.zeros((self.n, S_SIZE))
         self.state[:, S_U] = [p.x for p in poses]
         self.state[:, S_V] = [p.y for p in poses]
@@ -407,7 +413,7 @@ class Simulator:
         return self.running
 
     def step_many(self, loop: Callable[..., tuple[int, int, int]], controller_args: tuple[Any, ...]) -> int:
-        """Advance up to one noise block of control periods with a controller that runs inside a numba
+        """Advance up to one noise refill of control periods with a controller that runs inside a numba
         kernel: the same ticks as alternating ``controller.step`` and :meth:`step`, without a Python
         round trip per tick. ``loop(*controller_args, states, active, *world_arrays, faults, noise,
         row, inputs, presses, tick, pose, row_step, ticks)`` (``controller_args`` end with the ``left,
@@ -418,8 +424,8 @@ class Simulator:
         Returns the controller status (0 = fine)."""
         noise = self.noise
         row0 = noise.take()
-        # a clean profile reads row 0 forever; 256 ticks per call keep progress reports coming
-        ticks, row_step = (BLOCK - row0, 1) if noise.enabled else (BLOCK, 0)
+        # a clean profile reads row 0 forever; one refill's ticks per call keep progress reports coming
+        ticks, row_step = (noise.size - row0, 1) if noise.enabled else (noise.size, 0)
         done, running, code = loop(*controller_args, self.state, self.active, *self.world_arrays(),
                                    self.fault_array, noise.block, row0, self.inputs, self.presses, self.tick,
                                    self._pose, row_step, ticks)

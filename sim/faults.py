@@ -128,14 +128,19 @@ def resolve(faults: FaultProfile | str) -> FaultProfile:
 
 
 class NoiseSource:
-    """Per-robot random blocks: ``block`` is ``(n, BLOCK, CHANNELS)``; refilled when used up.
+    """Per-robot random blocks: ``block`` is ``(n, blocks · BLOCK, CHANNELS)``; refilled when used up.
 
     :param wall_corr: lag-one correlation of channel 3 (0: a fresh standard normal every tick).
+    :param blocks: how many :data:`BLOCK`-tick blocks one refill draws per robot, one after the other
+        with the same calls (so the same numbers as refilling ``blocks`` times): more ticks per
+        simulator call for small batches (issue 9: a single mission's Python round trip per block).
     """
 
-    def __init__(self, seeds: list[int], *, enabled: bool, wall_corr: float = 0.0) -> None:
+    def __init__(self, seeds: list[int], *, enabled: bool, wall_corr: float = 0.0, blocks: int = 1) -> None:
         if not 0.0 <= wall_corr < 1.0:
             raise SimulationError(f"expected a correlation in [0, 1), got {wall_corr!r}", field="wall_corr")
+        if isinstance(blocks, bool) or not isinstance(blocks, int) or blocks < 1:
+            raise SimulationError(f"expected a positive number of blocks, got {blocks!r}", field="blocks")
         self.enabled = enabled
         self.wall_corr = wall_corr
         # filter state per robot; None until the first block (which starts the process stationary)
@@ -143,8 +148,10 @@ class NoiseSource:
         self._rngs = [np.random.default_rng(np.random.SeedSequence([int(s) & 0xFFFFFFFF, 0xFA]))
                       for s in seeds]
         # a clean profile reads one zero row forever (rates are zero, so zeros change nothing)
-        self.block = np.zeros((len(seeds), BLOCK if enabled else 1, CHANNELS))
-        self.row = BLOCK
+        #: ticks of one refill
+        self.size = BLOCK * blocks
+        self.block = np.zeros((len(seeds), self.size if enabled else 1, CHANNELS))
+        self.row = self.size
         self.refill()
 
     def refill(self) -> None:
@@ -153,7 +160,8 @@ class NoiseSource:
             self.row = 0
             return
         for i, rng in enumerate(self._rngs):
-            draw_block(rng, self.block[i])
+            for b in range(0, self.size, BLOCK):
+                draw_block(rng, self.block[i, b:b + BLOCK])
         if self.wall_corr > 0:
             self._filter_wall()
         self.row = 0
@@ -170,7 +178,7 @@ class NoiseSource:
         """The row index to use this tick (refilling first when the block is used up)."""
         if not self.enabled:
             return 0
-        if self.row >= BLOCK:
+        if self.row >= self.size:
             self.refill()
         row = self.row
         self.row += 1

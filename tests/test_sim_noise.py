@@ -30,3 +30,18 @@ def test_noise_blocks_are_numpy_draws_and_lfilter_bit_for_bit() -> None:
             e[:, 0, 3] /= math.sqrt(1.0 - a * a)
         e[:, :, 3], state = lfilter([math.sqrt(1.0 - a * a)], [1.0, -a], e[:, :, 3], axis=1, zi=state)
         assert np.array_equal(noise.block, e)
+
+
+def test_several_blocks_per_refill_are_the_same_stream() -> None:
+    """A refill of 3 blocks holds exactly the numbers of 3 one-block refills, filter state included."""
+    a = FaultProfile.named("thesis").wall_correlation(0.015)
+    seeds = [3, 9, 27]
+    one = NoiseSource(seeds, enabled=True, wall_corr=a)
+    three = NoiseSource(seeds, enabled=True, wall_corr=a, blocks=3)
+    for refill in range(2):
+        if refill:
+            three.refill()
+        for b in range(3):
+            if refill or b:
+                one.refill()
+            assert np.array_equal(three.block[:, b * BLOCK:(b + 1) * BLOCK], one.block)
