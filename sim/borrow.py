@@ -1,11 +1,12 @@
 """Borrowed arrays: the simulator's kernels without reference counting (issue 9, "Speed of the step").
 
 Every row view (``states[i]``) and every call of a kernel with array arguments makes numba update the
-array's reference count — an atomic add and subtract on memory shared by the whole batch. Measured
-with ``benchmarks/step_profile.py``: a call of :func:`sim.engine.wheels_on_ground` that returns at
-once cost 41 ns, 11 ns on a borrowed array; a robot-tick made about fifteen such calls, so the counting
-cost more than the physics. :func:`borrowed` returns the same array (same data, shape and strides)
-with no owner (numba's ``meminfo`` null): numba skips the counting for it and for every view of it.
+array's reference count — an atomic add and subtract on memory shared by the whole batch. Measured in
+a numba loop over 256 state rows: a call of :func:`sim.engine.wheels_on_ground` that returns at once
+cost 41 ns, 11 ns on borrowed arrays; a robot-tick made about fifteen such calls, so the counting cost
+more than the physics (``benchmarks/step_profile.py``: the whole control period 608 → 361 ns).
+:func:`borrowed` returns the same array (same data, shape and strides) with no owner (numba's
+``meminfo`` null): numba skips the counting for it and for every view of it.
 
 It is only correct for an array the caller keeps alive for the whole kernel, and the result must
 not escape the kernel (never returned or stored): the top-level kernels (:func:`sim.engine.advance`,
