@@ -110,7 +110,8 @@ def main() -> int:
     ap.add_argument("--time", type=float, default=300.0)
     ap.add_argument("--worlds", type=int, default=50)
     ap.add_argument("--cap", type=float, default=7200.0)
-    ap.add_argument("--group", type=int, default=64, help="robots of different worlds per batch (figure 2)")
+    ap.add_argument("--group", type=int, default=10,
+                    help="robots of different worlds per batch (figure 2; 10: a spec's default batch)")
     ap.add_argument("--mission-time", type=float, default=600.0)
     ap.add_argument("--baseline", type=Path, help="another checkout to measure in the same run")
     ap.add_argument("--json", action="store_true", help=argparse.SUPPRESS)  # the baseline's output
