@@ -317,7 +317,7 @@ def main() -> int:
     blocks = max(1, reps // 20)
     for _ in range(blocks):
         sim.noise.refill()
-    rows.append(("noise block refill (numpy Generator + lfilter)",
+    rows.append(("noise block refill (Generator draws + IR range filter)",
                  (time.process_time() - t0) / (blocks * sim.n * sim.noise.block.shape[1]) * 1e9))
     if args.generated:  # the pieces below index one world's arrays
         for name, ns in rows:
