@@ -456,7 +456,7 @@ def _finish(
     ramp_note = (
         f"ramp ramp-1: slope {math.degrees(face.tilt):.2f}°, length {face.length:.2f} m, width "
         f"{face.width:.2f} m, top edge {face.top_height:.3f} m high"
-        + (f", {len(boxes) - 1} box(es) on it" if boxes_note else "")
+        + (f", {sum(b.role == 'block' for b in boxes)} box(es) on it" if boxes_note else "")
     )
     return World(
         name=name,
