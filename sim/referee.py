@@ -29,6 +29,9 @@ Outcomes:
 * ``timeout`` — the time cap was reached;
 * ``error`` — the controller raised.
 
+On mesh terrain (no boards) the hill is ground tilted at least 5° or raised above the floor level by
+more than a step, its top a front cliff sensor over a drop at least :data:`TERRAIN_TOP_MIN` up.
+
 Search time is the first tick in PHASE_CLIMB; mission time is when the run ended.
 """
 
@@ -64,6 +67,10 @@ from sim.kinematics import (
 )
 from sim.scene import R_HILL, R_LEN
 from sim.terrain import has_terrain, on_hill
+
+#: on mesh terrain a drop ahead is a hill's top only this high up (m): a front cliff over a 2 cm step of a
+#: small mound is no hill top (docs/decoys.md, Ramps and hills); the lowest generated ramp top is 0.14 m
+TERRAIN_TOP_MIN = 0.10
 
 RUNNING, SUCCESS, FALSE_HILL, FELL, TIMEOUT, STUCK, ERROR, CLIMB_FAILED, WRONG_HILL = range(9)
 OUTCOMES = ("running", "success", "false_hill", "fell", "timeout", "stuck", "error", "climb_failed",
@@ -121,11 +128,11 @@ def judge_motion(state: np.ndarray, ramps: np.ndarray, front_over_top: bool, fel
             and (front_over_top or ramps[surf - 1][R_LEN] - state[S_U] < cfg[C_TOPZ]):
         state[S_TOP] = 1.0
     on_board = surf > 0
-    if surf == 0 and has_terrain(cfg):  # mesh terrain: tilted ground is a hill, a drop ahead its top
+    if surf == 0 and has_terrain(cfg):  # mesh terrain: tilted or raised ground is a hill, a drop its top
         on_board = _terrain_hill(state, cfg)
         if on_board:
             state[S_ONRAMP] = 1.0
-        if climbing and front_over_top and state[S_ONRAMP] > 0:
+        if climbing and front_over_top and state[S_ONRAMP] > 0 and state[S_Z] >= TERRAIN_TOP_MIN:
             state[S_TOP] = 1.0
             on_board = True  # the top edge of a hill is on it, whatever its tilt there
     left = int(state[S_CLIMBR])
@@ -147,9 +154,13 @@ def judge_motion(state: np.ndarray, ramps: np.ndarray, front_over_top: bool, fel
 
 @njit(cache=True)
 def _terrain_hill(state: np.ndarray, cfg: np.ndarray) -> bool:
-    """On mesh terrain, the robot stands on ground tilted at least ``sim.terrain.HILL_TILT_DEG``."""
+    """On mesh terrain, the robot is on a hill: on ground tilted at least ``sim.terrain.HILL_TILT_DEG``,
+    or raised above the floor level by more than a step (a hill's flat top or landing is still the hill:
+    a curved ramp flattening under the body is not "left", issue 11; docs/decoys.md)."""
     if not has_terrain(cfg):
         return False
+    if state[S_Z] > cfg[C_MAXSTEP]:
+        return True
     return on_hill(cfg, state[S_U], state[S_V], math.cos(state[S_H]), math.sin(state[S_H]), cfg[C_WDROP])
 
 
