@@ -82,6 +82,9 @@ class NameScope:
     :ivar navigation: navigation function → (C call prefix taking the arguments, result type, pure).
     :ivar event_params: ``(event, parameter)`` → (C member of an event record's ``args``, type)
         (:attr:`statecharts.model.ChartModel.event_parameters`).
+    :ivar narrow: ``int`` names whose C type is narrower than ``int64_t`` (the inputs' record types,
+        variables with a proven range) → that C type: read as they are, arithmetic on them is widened to
+        ``int64_t`` where it could overflow (:meth:`Translator.binop`, :meth:`Translator.unary`).
     """
 
     names: Mapping[str, tuple[str, CType, bool]]
@@ -89,6 +92,7 @@ class NameScope:
     events: Mapping[str, str]
     navigation: Mapping[str, tuple[str, CType, bool]] = field(default_factory=dict)
     event_params: Mapping[tuple[str, str], tuple[str, CType]] = field(default_factory=dict)
+    narrow: Mapping[str, str] = field(default_factory=dict)
 
 
 def float_literal(value: float) -> str:
@@ -198,6 +202,7 @@ class Translator:
         if entry is None or not entry[2]:
             raise self.fail(node, f"{target} cannot be assigned")
         lvalue, ttype, _ = entry
+        ctype = self.scope.narrow.get(target, C_TYPES[ttype])
         if _RANK[value.type] > _RANK[ttype]:
             raise self.fail(
                 node,
@@ -205,7 +210,10 @@ class Translator:
                 f"variable would become a {value.type}, a typed C variable cannot "
                 "(declare it float, or convert with math.floor/math.ceil)",
             )
-        code = value.code if value.type == ttype else f"({C_TYPES[ttype]})({value.code})"
+        # into a narrow variable: the value is in its proven range (statecharts/analysis/ranges.py), so
+        # the implicit conversion keeps it
+        same = value.type == ttype or target in self.scope.narrow
+        code = value.code if same else f"({ctype})({value.code})"
         return f"{lvalue} = {code};"
 
     def send(self, call: nodes.Call, indent: str) -> list[str]:
@@ -281,7 +289,7 @@ class Translator:
         entry = self.scope.names.get(node.id)
         if entry is None:
             raise self.fail(node, f"name {node.id!r} has no C equivalent")
-        return CExpr(entry[0], entry[1])
+        return CExpr(entry[0], entry[1], wide=entry[1] != "int" or node.id not in self.scope.narrow)
 
     def event_parameter(self, node: nodes.EventParam) -> CExpr:
         """``event.p``: the parameter of the event the running step considers (sismic's ``event``)."""
@@ -299,6 +307,9 @@ class Translator:
         if node.op == "+":
             code = inner.code if inner.type != "bool" else f"(int64_t){inner.code}"
             return CExpr(code, rtype, inner.wide or inner.type == "bool", inner.pure)
+        if rtype == "int" and not inner.wide and not inner.code.isdigit():
+            # -x of an int32_t x can overflow (INT32_MIN); Python's ints cannot: negate in 64 bits
+            return CExpr(f"(-(int64_t){inner.code})", rtype, True, inner.pure)
         return CExpr(f"(-{inner.code})", rtype, inner.wide, inner.pure)
 
     def binop(self, op: str, left: CExpr, right: CExpr, node: nodes.Expr | nodes.Stmt) -> CExpr:
@@ -339,7 +350,7 @@ class Translator:
                 if node.op == "and"
                 else f"({part.code} ? {part.code} : {code})"
             )
-        return CExpr(code, rtype, pure=all(p.pure for p in parts))
+        return CExpr(code, rtype, wide=all(p.wide for p in parts), pure=all(p.pure for p in parts))
 
     def compare(self, node: nodes.Compare) -> CExpr:
         operands = [self.expr(o) for o in node.operands]

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -34,9 +35,10 @@ from typing import Any
 import statecharts.code as nodes
 from generator.c_expressions import C_TYPES, CType, NameScope, Translator, c_int64, float_literal
 from generator.c_layout import HC_MAX_ACTIVE, HC_MAX_FIRED
-from generator.c_names import c_string, comment, identifier
+from generator.c_names import MAX_IDENTIFIER, c_string, comment, identifier
 from hillclimb.errors import GenerationError
 from statecharts import semantics
+from statecharts.analysis.ranges import proven_ranges
 from statecharts.analysis.translatable import translation_findings
 from statecharts.interface import INPUTS, OUTPUTS
 from statecharts.model import ChartModel, EventParameter, StateModel, TransitionModel
@@ -160,6 +162,9 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
             )
 
     scope, variables, parameters = _names(model, enum, event_ids)
+    var_taken: set[str] = set()
+    for v in variables:
+        v["enum"] = identifier(v["member"], var_taken, prefix="HC_V_")
     navigation = _navigation(model, {n: e[0] for n, e in scope.names.items()})
     params, scope = _event_parameters(model, scope)
     records = _event_records(events, event_ids, params, scope)
@@ -177,9 +182,28 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
             trigger=trigger,
         )
 
+    has_targets = any(t.target is not None for t in model.transitions)
+    # states are exited by transitions with a target, by history and by a final child of the root;
+    # else exit code never runs and gets no function (no dead code)
+    has_exits = has_targets or any(
+        s.is_history or (s.kind == "final" and s.parent == model.root) for s in model.states.values()
+    )
+    fn_taken = {*enum.values(), *event_ids.values(), *(p["macro"] for p in parameters), *ENGINE_NAMES}
     states = []
     for n in names:
         s = model.states[n]
+        entry_line, exit_line = s.code_lines.get("entry", s.line), s.code_lines.get("exit", s.line)
+        entry = _code(translator(f"state {n}", "on entry", s.file, entry_line), s.on_entry,
+                      model.tree("state", n, "entry"))
+        exit_ = _code(translator(f"state {n}", "on exit", s.file, exit_line), s.on_exit,
+                      model.tree("state", n, "exit"))
+        code, fns = [], {}
+        pieces = (("entry", entry, entry_line, s.on_entry), ("exit", exit_, exit_line, s.on_exit))
+        for role, body, line, text in pieces:
+            if body and (role == "entry" or has_exits):
+                fns[role] = identifier(f"{enum[n][5:]}_{role}", fn_taken)
+                code.append(_function(fns[role], comment(f"{n}, on {role}"), _where(model, s.file, line),
+                                      text, body=body))
         states.append(
             dict(
                 name=n,
@@ -200,23 +224,29 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
                 ],
                 descendants=[enum[d] for d in model.descendants(n)],
                 parallel=[enum[k] for k in sorted(s.children)] if s.kind == "orthogonal" else [],
-                entry=_code(
-                    translator(f"state {n}", "on entry", s.file, s.code_lines.get("entry", s.line)),
-                    s.on_entry,
-                    model.tree("state", n, "entry"),
-                ),
-                exit=_code(
-                    translator(f"state {n}", "on exit", s.file, s.code_lines.get("exit", s.line)),
-                    s.on_exit,
-                    model.tree("state", n, "exit"),
-                ),
+                code=code,
+                entry_fn=fns.get("entry"),
+                exit_fn=fns.get("exit"),
+                history_kind={"deep_history": "deep", "shallow_history": "shallow"}.get(s.kind),
+                final_root=s.kind == "final" and s.parent == model.root,
             )
         )
-    transitions = [_transition(model, t, enum, event_ids, translator) for t in model.transitions]
+    transitions = [_transition(model, t, enum, event_ids, translator, fn_taken) for t in model.transitions]
     by_source: dict[str, list[dict[str, Any]]] = {}
     for t, ctx in zip(model.transitions, transitions, strict=True):
         by_source.setdefault(t.source, []).append(ctx)
-    selectors = [_selector(model.states[n], by_source[n], enum, event_ids) for n in names if n in by_source]
+    selectors = [
+        _selector(model, model.states[n], by_source[n], enum, fn_taken) for n in names if n in by_source
+    ]
+    calls = {
+        node.func
+        for key in model.code_keys()
+        if (tree := model.code.get(key)) is not None
+        for node in nodes.walk(tree)
+        if isinstance(node, nodes.Call)
+    }
+    has_history = any(s.is_history for s in model.states.values())
+    has_orthogonal = any(s.kind == "orthogonal" for s in model.states.values())
 
     return dict(
         chart=comment(model.name),
@@ -242,12 +272,13 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
                 ctype=C_TYPES[p.type],
                 member=scope.event_params[(p.event, p.name)][0],
                 index=p.index,
+                enum=_param_enum(scope, p),
             )
             for p in params
         ],
         sends=_sends(model),
         outbox_size=OUTBOX_SIZE,
-        has_targets=any(t.target is not None for t in model.transitions),
+        has_targets=has_targets,
         history_without_memory=any(s.is_history and s.memory is None for s in model.states.values()),
         input_events=[dict(field=e, id=event_ids[e]) for e in INPUTS if e in model.events],
         variables=variables,
@@ -257,8 +288,20 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
         right=variables[1]["member"],
         climb=enum.get(CLIMB_STATE),
         done=enum.get(DONE_STATE),
-        has_history=any(s.is_history for s in model.states.values()),
+        has_history=has_history,
         has_deep_history=any(s.kind == "deep_history" for s in model.states.values()),
+        has_orthogonal=has_orthogonal,
+        has_final_root=any(s["final_root"] for s in states),
+        has_state_code=any(s["code"] for s in states),
+        has_entry_code=any(s["entry_fn"] for s in states),
+        has_exit_code=any(s["exit_fn"] for s in states),
+        # states are exited by transitions with a target, by history and by a final child of the root
+        has_exits=has_exits,
+        has_actions=any(t["action_fn"] for t in transitions),
+        uses_after="after" in calls,
+        uses_idle="idle" in calls,
+        uses_kind=has_history or has_orthogonal,
+        uses_source="idle" in calls or has_orthogonal,
     )
 
 
@@ -267,6 +310,8 @@ def _names(
 ) -> tuple[NameScope, list, list]:
     """Name scope of the chart's code, the variables (struct members) and parameters (macros)."""
     names: dict[str, tuple[str, CType, bool]] = {}
+    narrow: dict[str, str] = {}
+    proven = proven_ranges(model)
     member_taken: set[str] = set()
     macro_taken: set[str] = set()
     variables: list[dict[str, Any]] = []
@@ -306,12 +351,17 @@ def _names(
         else:
             member = identifier(decl.name, member_taken)
             names[decl.name] = (f"c->v.{member}", decl.type, True)
+            ctype = C_TYPES[decl.type]
+            if decl.name in proven and _int_type(*proven[decl.name]) != ctype:
+                # an int whose declared range no assignment can leave (statecharts/analysis/ranges.py)
+                ctype = narrow[decl.name] = _int_type(*proven[decl.name])
+                init = str(int(decl.value))
             variables.append(
                 dict(
                     name=comment(decl.name),
                     string=c_string(decl.name),
                     member=member,
-                    ctype=C_TYPES[decl.type],
+                    ctype=ctype,
                     type=decl.type,
                     init=init,
                     comment=comment(decl.comment),
@@ -325,7 +375,10 @@ def _names(
             # copies it into the context: a flag is an int there
             names[name] = (f"in->{name}", "bool", False)
         elif spec.type == "int":
-            names[name] = (f"((int64_t)in->{name})", "int", False)
+            # read as stored (int8_t .. int32_t, uint8_t, uint16_t: all promote to int exactly); the
+            # translator widens arithmetic on it to int64_t
+            names[name] = (f"in->{name}", "int", False)
+            narrow[name] = "input"
         else:
             names[name] = (f"in->{name}", "float", False)
     from runtime.navigation import NAVIGATION_FUNCTIONS
@@ -340,8 +393,21 @@ def _names(
             )
         sig = NAVIGATION_FUNCTIONS[fn]
         nav[fn] = (f"HC_CHART_{fn}", sig.returns, fn not in _IMPURE_NAVIGATION)  # type: ignore[assignment]
-    scope = NameScope(names=names, states=dict(enum), events=dict(event_ids), navigation=nav)
+    scope = NameScope(names=names, states=dict(enum), events=dict(event_ids), navigation=nav, narrow=narrow)
     return scope, variables, parameters
+
+
+#: the fixed-width C types a proven int range may be stored in, smallest first
+_NARROW_TYPES = (("int8_t", 8), ("int16_t", 16), ("int32_t", 32))
+
+
+def _int_type(lo: int, hi: int) -> str:
+    """The smallest signed fixed-width type holding ``[lo, hi]`` (``int64_t`` when none of 8/16/32 bits
+    does)."""
+    for name, bits in _NARROW_TYPES:
+        if -(2 ** (bits - 1)) <= lo and hi < 2 ** (bits - 1):
+            return name
+    return "int64_t"
 
 
 def _navigation(model: ChartModel, macros: Mapping[str, str]) -> dict[str, Any] | None:
@@ -398,6 +464,7 @@ def _transition(
     enum: Mapping[str, str],
     event_ids: Mapping[str, str],
     translator: Any,
+    fn_taken: set[str],
 ) -> dict[str, Any]:
     exits: list[str] = []
     enters: list[str] = []
@@ -407,8 +474,38 @@ def _transition(
     what = t.describe()
     guard_line = t.code_lines.get("guard", t.line)
     action_line = t.code_lines.get("action", t.line)
+    guard = (
+        _condition(
+            translator(what, "guard", t.file, guard_line, t.source, t.event).guard(
+                model.tree("transition", t.index, "guard")
+            )
+        )
+        if t.guard
+        else None
+    )
+    action = _code(
+        translator(what, "action", t.file, action_line, t.source, t.event),
+        t.action,
+        model.tree("transition", t.index, "action"),
+    )
+    # StateSmith-like names: <source>__to__<target>, <source>__on_<event>__to__<target>, <source>__internal
+    base = enum[t.source][5:] + (f"__on_{event_ids[t.event][6:]}" if t.event else "")
+    base += f"__to__{enum[t.target][5:]}" if t.target else "__internal"
+    name = _unique(base, fn_taken)
+    title = comment(what)
+    code = []
+    if guard is not None:
+        code.append(_function(f"{name}_guard", f"{title}, guard", _where(model, t.file, guard_line), t.guard,
+                              expression=guard))
+    if action:
+        code.append(_function(f"{name}_action", f"{title}, action", _where(model, t.file, action_line),
+                              t.action, body=action))
     return dict(
         id=t.index,
+        enum=f"HC_T_{name}",
+        code=code,
+        guard_fn=f"{name}_guard" if guard is not None else None,
+        action_fn=f"{name}_action" if action else None,
         label=comment(f"{t.label}" + (f" on {t.event}" if t.event else "")),
         string=c_string(t.label),
         where=_where(model, t.file, t.line),
@@ -416,28 +513,19 @@ def _transition(
         target=enum[t.target] if t.target else "-1",
         event=event_ids[t.event] if t.event else "HC_NO_EVENT",
         priority=t.priority,
-        guard=_condition(
-            translator(what, "guard", t.file, guard_line, t.source, t.event).guard(
-                model.tree("transition", t.index, "guard")
-            )
-        )
-        if t.guard
-        else None,
-        action=_code(
-            translator(what, "action", t.file, action_line, t.source, t.event),
-            t.action,
-            model.tree("transition", t.index, "action"),
-        ),
+        guard=guard,
+        action=action,
         exits=exits,
         enters=enters,
     )
 
 
 def _selector(
+    model: ChartModel,
     state: StateModel,
     transitions: list[dict[str, Any]],
     enum: Mapping[str, str],
-    event_ids: Mapping[str, str],
+    fn_taken: set[str],
 ) -> dict[str, Any]:
     """Per-state selection function: groups by event (eventless first), then priority classes (high first)."""
     groups = []
@@ -450,11 +538,66 @@ def _selector(
             for p in sorted({t["priority"] for t in members}, reverse=True)
         ]
         groups.append(dict(event=event, classes=classes))
+    guarded = any(t["guard"] for t in transitions)
     return dict(
         state=comment(state.name),
+        where=_where(model, state.file, state.line),
         enum=enum[state.name],
-        function=f"transitions_{enum[state.name][5:]}",
+        function=identifier(f"transitions_{enum[state.name][5:]}", fn_taken),
         groups=groups,
+        unused=[] if guarded else ["(void)c;", "(void)in;"],
+    )
+
+
+#: functions and macros of hc_engine.h / hc_python_ops.h / the fixed part of hc_statechart.c that a
+#: chart-derived name must not take (chart names get suffixes, so only a same-named state could clash)
+ENGINE_NAMES = frozenset(
+    (  # noqa: SIM905 - one word per C name reads better as text
+        "hc_queue_push hc_peek_event hc_consume_event hc_send hc_is_ancestor hc_any_active "
+        "hc_check_selection hc_remember_shallow hc_remember_deep hc_wheel hc_code_fn hc_select_fn "
+        "hc_on_entry hc_on_exit hc_action hc_transitions_of hc_select_transitions hc_exit hc_enter "
+        "hc_apply_transition hc_stabilization_step hc_stabilize hc_update_phase HC_T_NONE HC_NO_EVENT"
+    ).split()
+)
+
+
+def _unique(base: str, taken: set[str]) -> str:
+    """``base`` (joined from identifiers, so valid C; its ``__`` separators kept, which
+    :func:`~generator.c_names.identifier` would squeeze) made unique in ``taken`` together with its
+    ``_guard``/``_action`` functions; a long one is shortened by ``identifier``."""
+    if base[0].isdigit():  # a state named "1st"
+        base = "n" + base
+    if len(base) > MAX_IDENTIFIER - 10:  # room for HC_T_ / _action and a clash suffix
+        base = identifier(base, set(), prefix="")[: MAX_IDENTIFIER - 10]
+    name, k = base, 2
+    while {name, f"{name}_guard", f"{name}_action", f"HC_T_{name}"} & taken:
+        name, k = f"{base}_{k}", k + 1
+    taken |= {name, f"{name}_guard", f"{name}_action", f"HC_T_{name}"}
+    return name
+
+
+def _function(
+    name: str, title: str, where: str, source: str | None, *, body: list[str] | None = None,
+    expression: str | None = None,
+) -> dict[str, Any]:
+    """A named C function of the chart's code: the YAML line and the code as written (every line through
+    :func:`~generator.c_names.comment`), its translation, and ``(void)`` for the parameters it does not
+    read (``-Wunused-parameter``)."""
+    text = "\n".join(body or []) + (expression or "")
+    # navigation functions without a bound instance take ``c`` in the macro only
+    text = re.sub(r"HC_CHART_(?:wrap180|turn_direction)\(c\b", "(", text)
+    unused = [f"(void){p};" for p in ("c", "in") if not re.search(rf"\b{p}\b", text)]
+    impure = any(f"HC_CHART_{fn}" in text for fn in _IMPURE_NAVIGATION)
+    return dict(
+        function=name,
+        title=title,
+        where=where,
+        doc=[comment(line.rstrip()) for line in (source or "").strip("\n").splitlines() if line.strip()],
+        kind="guard" if expression is not None else "code",
+        expression=expression,
+        body=body or [],
+        unused=unused,
+        const=expression is not None and not impure,
     )
 
 
@@ -501,7 +644,13 @@ def _event_parameters(model: ChartModel, scope: NameScope) -> tuple[list[EventPa
         events=scope.events,
         navigation=scope.navigation,
         event_params=mapping,
+        narrow=scope.narrow,
     )
+
+
+def _param_enum(scope: NameScope, p: EventParameter) -> str:
+    """C id of an event parameter: ``HC_P_<event>_<parameter>`` (the record member's names, unique)."""
+    return "HC_P_" + scope.event_params[(p.event, p.name)][0].replace(".", "__")
 
 
 def _event_records(
@@ -528,6 +677,7 @@ def _event_records(
                         ctype=C_TYPES[p.type],
                         type=p.type,
                         index=p.index,
+                        enum=_param_enum(scope, p),
                     )
                     for p in own
                 ],

@@ -1,9 +1,10 @@
 """Write the C controller of a chart: the generated core + the platform layer + a Makefile.
 
 :func:`generate` renders the jinja2 templates of ``generator/templates/`` with the context of
-:func:`generator.codegen.build_context` into ``out_dir`` (``hc_core.h``, ``hc_python_ops.h``,
-``hc_statechart.c`` and, when the chart calls navigation functions, ``hc_navigation_api.h``), then
-copies the platform layer (``generator/c/``, :func:`generator.c_layout.assemble`) and writes the
+:func:`generator.codegen.build_context` into ``out_dir`` (``hc_core.h``, ``hc_statechart.c`` and, when
+the chart calls navigation functions, ``hc_navigation_api.h``), adds the static engine headers of
+``generator/engine/`` (``hc_engine.h``, ``hc_python_ops.h``: plain C, no template), then copies the
+platform layer (``generator/c/``, :func:`generator.c_layout.assemble`) and writes the
 Makefile (:func:`generator.build.write_makefile`). The result builds with
 :func:`generator.build.build` or ``make linux`` / ``make windows``.
 """
@@ -23,10 +24,13 @@ from statecharts.loader import load_chart
 from statecharts.model import ChartModel
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
+#: the static part of every core (plain C, no template): the chart-independent engine helpers and
+#: Python's operator semantics, copied beside the generated files
+ENGINE = Path(__file__).resolve().parent / "engine"
+ENGINE_FILES = ("hc_engine.h", "hc_python_ops.h")
 #: template → generated file name (hc_navigation_api.h only for charts that call navigation functions)
 CORE_FILES = {
     "hc_core.h.j2": "hc_core.h",
-    "hc_python_ops.h.j2": "hc_python_ops.h",
     "hc_statechart.c.j2": "hc_statechart.c",
     "navigation_api.h.j2": "hc_navigation_api.h",
 }
@@ -55,6 +59,8 @@ def render_core(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_PE
         if name == "hc_navigation_api.h" and context["navigation"] is None:
             continue
         out[name] = env.get_template(template).render(**context)
+    for name in ENGINE_FILES:
+        out[name] = (ENGINE / name).read_text()
     return out
 
 

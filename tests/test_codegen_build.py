@@ -54,7 +54,7 @@ def test_generated_code_points_back_to_the_yaml(tmp_path: Path) -> None:
     generate(SEMANTICS / "inner_first.yaml", tmp_path)
     text = (tmp_path / "hc_statechart.c").read_text()
     assert "HC_S_Outer = 1, /* inner_first.yaml:11 */" in text
-    assert '"In1->In2", /* 4: inner_first.yaml:31 */' in text
+    assert "HC_T_In1__to__In2 = 4, /* In1->In2 (inner_first.yaml:31) */" in text
     assert "static int transitions_Deep(" in text and "static int transitions_Other(" in text
     assert "malloc" not in text and "static hc_" not in (tmp_path / "hc_core.h").read_text()
 

@@ -197,11 +197,11 @@ def test_int_division_keeps_python_floor_semantics_in_the_generated_text(tmp_pat
     )
     core = render_core(load_chart(path))["hc_statechart.c"]
     assert (
-        "c->v.n = (hc_floordiv_i(((int64_t)in->netAngle), (-3)) + hc_mod_i(((int64_t)in->netAngle), 4));"
+        "c->v.n = (hc_floordiv_i(in->netAngle, (-3)) + hc_mod_i(in->netAngle, 4));"
         in core
     )
     assert "c->v.x = ((double)c->v.n / 2);" in core
-    assert "if ((0 < ((int64_t)in->netAngle)) && (((int64_t)in->netAngle) < 10)) {" in core
+    assert "return (0 < in->netAngle) && (in->netAngle < 10);" in core
 
 
 def test_a_model_and_params_together_are_rejected(tmp_path: Path) -> None:

@@ -26,7 +26,7 @@ statechart:
     best_l_angle: int = 0  # deg
     up_angle: float = 0.0  # deg, heading to the top (thesis 3.3.1)
     down_angle: float = 0.0  # deg, heading to the bottom: up_angle + 180
-    avoid_sign: int = 1  # +1 avoid by turning CCW (obstacle on the right), -1 CW (obstacle on the left)
+    avoid_sign: int = 1  # +1 avoid by turning CCW (obstacle on the right), -1 CW (obstacle on the left) [-1, 1]
     turn_sign: int = 1  # +1 turn CCW, -1 turn CW
     d0: int = 0  # mm, netDistance at the start of the current move
     a0: int = 0  # deg, netAngle at the start of the current turn

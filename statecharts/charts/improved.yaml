@@ -81,7 +81,7 @@ statechart:
     ay_f: float = 0.0  # g, smoothed accelY on the ramp
     up_angle: float = 0.0  # deg, heading up the fall line
     down_angle: float = 0.0  # deg, heading down the fall line
-    avoid_sign: int = 1  # +1 avoid by turning CCW (obstacle or edge on the right), -1 CW
+    avoid_sign: int = 1  # +1 avoid by turning CCW (obstacle or edge on the right), -1 CW [-1, 1]
     avoid_turn: int = 60  # deg of the current avoid turn
     avoid_drive: int = 200  # mm of the current avoid drive
     prefer: int = 0  # avoid direction learnt from an edge met while avoiding (0: none yet)
