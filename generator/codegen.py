@@ -300,7 +300,7 @@ def build_context(model: ChartModel, *, control_period: float = DEFAULT_CONTROL_
         has_actions=any(t["action_fn"] for t in transitions),
         uses_after="after" in calls,
         uses_idle="idle" in calls,
-        uses_kind=has_history or has_orthogonal,
+        uses_kind=has_orthogonal,
         uses_source="idle" in calls or has_orthogonal,
     )
 

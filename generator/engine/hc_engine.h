@@ -3,8 +3,8 @@
  * A static file of the generator (generator/engine/, copied beside every generated core; not a template).
  *
  * Included by hc_statechart.c after hc_core.h, which completes the types used here and defines
- * HC_CHART_SENDS / HC_CHART_HISTORY / HC_CHART_DEEP_HISTORY / HC_CHART_ORTHOGONAL for the features the
- * chart uses; the chart's tables (parents, children, kinds) are passed as arguments. Every function is
+ * HC_CHART_EVENTS / HC_CHART_SENDS / HC_CHART_HISTORY / HC_CHART_DEEP_HISTORY / HC_CHART_ORTHOGONAL for
+ * the features the chart uses; the chart's tables (parents, children, kinds) are passed as arguments. Every function is
  * static inline, so one the chart does not call costs nothing (docs/c-generation.md, "No dead code"). */
 #ifndef HC_ENGINE_H
 #define HC_ENGINE_H
@@ -24,6 +24,7 @@ typedef void (*hc_code_fn)(hc_controller_t *c, const hc_inputs_t *in);
 /* a state's transitions for one event: stores the enabled ones, returns how many */
 typedef int (*hc_select_fn)(hc_controller_t *c, const hc_inputs_t *in, int16_t event, int16_t *selected);
 
+#ifdef HC_CHART_EVENTS
 /* ---- event queues (one internal, served first, and one external) ---------------------------------- */
 
 static inline int32_t hc_queue_push(hc_controller_t *c, hc_event_queue_t *q, const hc_event_t *event)
@@ -57,6 +58,7 @@ static inline void hc_consume_event(hc_controller_t *c)
         q->count = (uint8_t)(q->count - 1);
     }
 }
+#endif
 
 #ifdef HC_CHART_SENDS
 /* send('event', ...): queued as an internal event (served before external ones) and propagated to the
