@@ -6,6 +6,8 @@ the documented limits: Python ints are unbounded, C ints are ``int64_t``; where 
 continues with a defined value, see ``docs``/module notes below). The rules:
 
 - types are inferred statically: ``bool`` (C ``int`` 0/1), ``int`` (``int64_t``), ``float`` (``double``);
+  an ``int`` stored narrower (an input's record type, a variable whose declared range
+  :mod:`statecharts.analysis.ranges` proves) is read as it is and widened to ``int64_t`` for arithmetic;
   ``bool`` in arithmetic is ``int``, like Python; mixed ``int``/``float`` is ``float`` (Python converts
   the int, exactly for ``|i| < 2**53``);
 - ``/`` is true division on doubles; ``//`` and ``%`` call helpers with Python's floor semantics
