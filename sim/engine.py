@@ -6,10 +6,9 @@ changes, see :mod:`sim.kinematics` / :mod:`sim.contacts`), then the sensors fill
 record (:mod:`sim.sensors`) and the referee checks the motion (:mod:`sim.referee`). Robots are
 independent — a robot's results never depend on the batch it ran in.
 
-The kernels are compiled on first use and cached by numba next to the sources (``__pycache__``);
-numba does not notice edits of a kernel *called* from another module, so after editing
-``sim/{kinematics,contacts,sensors,referee}.py`` delete ``sim/__pycache__/*.nbi``/``*.nbc``. Set
-``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (slow, for debugging).
+The kernels are compiled on first use and cached by numba in a directory named by the hash of
+``sim/``'s sources (:mod:`sim.kernel_cache`), so an edit of a kernel *called* from another module never
+leaves a stale caller. Set ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (slow, for debugging).
 
 Deviation from a rigid-body model: a collision stops the body's normal motion within the step (no
 penetration); the ``contact_decel_time`` deceleration exists only in the accelerometer reading.
