@@ -64,6 +64,12 @@ statechart:
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
     FOLLOW_BUMP_TURN: int = 45  # deg turned CCW after a bump while following [1, 179]
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
+    AVOID_GROW: int = 0  # mm added to the avoid drive for each avoidance that follows another within AVOID_CLEAR, which also keeps the side (0: thesis) [0, 1000]
+    AVOID_CLEAR: int = 300  # mm of Drive Up / Drive Down without a bump that end a detour [1, 5000]
+    GIVE_UP: int = 0  # bumps on the way up after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis) [0, 1000]
+    DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
+    TILT_HOLD: bool = True  # no wall-signal turn while tilted samples are being counted (false: turn at once, thesis)
+    STALL_TICKS: int = 200  # ticks of a back-up without odometry change that end it (0: thesis, back up until the distance) [0, 1000]
     DOWN_SETTLE: int = 40  # ticks of Drive Down before the tilt may end it (the wheels' start) [0, 1000]
     x: float = 0.0  # cells, dead-reckoned position (thesis 3.1)
     y: float = 0.0  # cells
@@ -90,6 +96,16 @@ statechart:
     backup: int = 25  # mm of the current Bump Backup
     f0: int = 0  # mm, netDistance where the current wall follow began
     follow_next: bool = False  # the next wall is followed (set after a grid turn)
+    esc: int = 0  # avoidances in a row without AVOID_CLEAR of clear driving between (at most 5)
+    climb_bumps: int = 0  # bumps on the way up in the current climb
+    retreat: bool = False  # the current descent leaves a dead end (back to the search, not Done)
+    decoys: int = 0  # dead ends remembered so far (the last two are kept)
+    dx1: float = 0.0  # cells, foot of the first remembered dead end (odd decoys)
+    dy1: float = 0.0  # cells
+    dx2: float = 0.0  # cells, foot of the second remembered dead end (even decoys)
+    dy2: float = 0.0  # cells
+    stall: int = 0  # ticks of the current back-up without a change of netDistance
+    last_d: int = 0  # mm, netDistance at the last tick of the current back-up
   root state:
     name: Controller
     initial: Paused
@@ -161,12 +177,25 @@ statechart:
                       tilt = 0
                   # change HILL_TICKS: a tilt that lasts, seen while driving (a collision lasts 2 ticks)
                   - target: Climb Hill
-                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and not ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 2
                     action: |
                       mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  # change GIVE_UP: the foot of a dead end met again is a wall (marked, the grid chooses)
+                  - target: Turn
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
+                    priority: 2
+                    action: |
+                      mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
                   # thesis 3.2.4 Drive: the wall sensor's Boolean
                   - target: Test for Hill
                     guard: wall
@@ -209,16 +238,28 @@ statechart:
                       h0 = wrap180(netAngle)
                       tilt = 0
                   - target: Climb Hill
-                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and not ((decoys > 0 and (advance_x(x, h0, abs(netDistance - d0)) - dx1) * (advance_x(x, h0, abs(netDistance - d0)) - dx1) + (advance_y(y, h0, abs(netDistance - d0)) - dy1) * (advance_y(y, h0, abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, h0, abs(netDistance - d0)) - dx2) * (advance_x(x, h0, abs(netDistance - d0)) - dx2) + (advance_y(y, h0, abs(netDistance - d0)) - dy2) * (advance_y(y, h0, abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       mark_track(x, y, h0, abs(netDistance - d0))
                       x = advance_x(x, h0, abs(netDistance - d0))
                       y = advance_y(y, h0, abs(netDistance - d0))
+                  - target: Turn
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, h0, abs(netDistance - d0)) - dx1) * (advance_x(x, h0, abs(netDistance - d0)) - dx1) + (advance_y(y, h0, abs(netDistance - d0)) - dy1) * (advance_y(y, h0, abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, h0, abs(netDistance - d0)) - dx2) * (advance_x(x, h0, abs(netDistance - d0)) - dx2) + (advance_y(y, h0, abs(netDistance - d0)) - dy2) * (advance_y(y, h0, abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
+                    priority: 3
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                      blocked = wrap180(netAngle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
                   # change WALL_FOLLOW: every second wall is followed (it leads through doorways and
                   # round the ramp to its foot, where the grid's straight legs rarely arrive)
                   - target: Follow Away
-                    guard: WALL_FOLLOW and follow_next and wallSignal >= WALL_THRESHOLD
+                    guard: WALL_FOLLOW and follow_next and wallSignal >= WALL_THRESHOLD and (not TILT_HOLD or tilt == 0)
                     priority: 2
                     action: |
                       mark_track(x, y, h0, abs(netDistance - d0))
@@ -229,9 +270,11 @@ statechart:
                       f0 = netDistance
                       follow_next = False
                       tilt = 0
-                  # thesis 3.2.4: a wall, marked; the new heading chosen on the grid (3.2.1, 3.2.2)
+                  # thesis 3.2.4: a wall, marked; the new heading chosen on the grid (3.2.1, 3.2.2).
+                  # change TILT_HOLD: not while tilted samples are being counted - the foot of a board
+                  # the wall sensor sees is then the hill, and turning away drove off it (false_hill)
                   - target: Turn
-                    guard: wallSignal >= WALL_THRESHOLD
+                    guard: wallSignal >= WALL_THRESHOLD and (not TILT_HOLD or tilt == 0)
                     priority: 1
                     action: |
                       mark_track(x, y, h0, abs(netDistance - d0))
@@ -276,15 +319,27 @@ statechart:
                 on entry: |
                   leftWheelSpeed = -TURN_SPEED
                   rightWheelSpeed = -TURN_SPEED
+                  stall = 0
+                  last_d = netDistance
                 transitions:
                   # change REBUMP_BACKUP: pinned (bump after bump with no drive between) backs up further
                   - target: Bump Turn
-                    guard: abs(netDistance - d0) >= backup
+                    guard: abs(netDistance - d0) >= backup or (STALL_TICKS > 0 and stall >= STALL_TICKS)
                     action: |
                       mark_track(x, y, h0 + 180.0, abs(netDistance - d0))
                       x = advance_x(x, h0, -abs(netDistance - d0))
                       y = advance_y(y, h0, -abs(netDistance - d0))
                       a0 = netAngle
+                  # change STALL_TICKS: a back-up blocked from behind (no odometry change) ends
+                  # anyway; otherwise the robot pushes backwards for ever ('stuck', design world 92)
+                  - guard: not play and netDistance == last_d
+                    priority: -1
+                    action: stall = stall + 1
+                  - guard: not play and netDistance != last_d
+                    priority: -1
+                    action: |
+                      stall = 0
+                      last_d = netDistance
               - name: Bump Turn
                 # thesis 3.2.4: turn toward the obstacle until the wall sensor sees it (search.yaml)
                 on entry: |
@@ -332,11 +387,23 @@ statechart:
                       d0 = netDistance
                       tilt = 0
                   - target: Climb Hill
-                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and not ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  - target: Turn
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
+                    priority: 3
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      blocked = wrap180(netAngle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
                   # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
                   - target: Turn
                     guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
@@ -394,11 +461,23 @@ statechart:
                       d0 = netDistance
                       tilt = 0
                   - target: Climb Hill
-                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and not ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  - target: Turn
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
+                    priority: 3
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      blocked = wrap180(netAngle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
                   # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
                   - target: Turn
                     guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
@@ -454,11 +533,23 @@ statechart:
                       d0 = netDistance
                       tilt = 0
                   - target: Climb Hill
-                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and not ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                  - target: Turn
+                    guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
+                    priority: 3
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
+                      d0 = netDistance
+                      blocked = wrap180(netAngle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
                   # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
                   - target: Turn
                     guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
@@ -494,14 +585,26 @@ statechart:
                 on entry: |
                   leftWheelSpeed = -TURN_SPEED
                   rightWheelSpeed = -TURN_SPEED
+                  stall = 0
+                  last_d = netDistance
                 transitions:
                   - target: Follow Turn
-                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE or (STALL_TICKS > 0 and stall >= STALL_TICKS)
                     action: |
                       x = advance_x(x, wrap180(netAngle), -abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), -abs(netDistance - d0))
                       d0 = netDistance
                       a0 = netAngle
+                  # change STALL_TICKS: a back-up blocked from behind (no odometry change) ends
+                  # anyway; otherwise the robot pushes backwards for ever ('stuck', design world 92)
+                  - guard: not play and netDistance == last_d
+                    priority: -1
+                    action: stall = stall + 1
+                  - guard: not play and netDistance != last_d
+                    priority: -1
+                    action: |
+                      stall = 0
+                      last_d = netDistance
               - name: Follow Turn
                 on entry: |
                   leftWheelSpeed = -TURN_SPEED
@@ -529,6 +632,8 @@ statechart:
                   n = 0
                   sx = 0.0
                   sy = 0.0
+                  climb_bumps = 0
+                  retreat = False
                 transitions:
                   - target: Turn Up
                     guard: n >= AIM_SETTLE + AIM_TICKS
@@ -558,6 +663,7 @@ statechart:
                   leftWheelSpeed = CLIMB_SPEED
                   rightWheelSpeed = CLIMB_SPEED
                   n = 0
+                  d0 = netDistance
                   ax_f = accelX
                   ay_f = accelY
                 transitions:
@@ -566,7 +672,7 @@ statechart:
                   # (checked before the top).
                   - target: Up Avoid Backup
                     guard: cliffLeft
-                    priority: 5
+                    priority: 6
                     action: |
                       avoid_sign = -1
                       d0 = netDistance
@@ -578,7 +684,7 @@ statechart:
                           prefer = -1
                   - target: Up Avoid Backup
                     guard: cliffRight
-                    priority: 4
+                    priority: 5
                     action: |
                       avoid_sign = 1
                       d0 = netDistance
@@ -591,25 +697,40 @@ statechart:
                   # thesis 3.3.3: a front cliff sensor is the top edge; down is the way it came
                   - target: Turn Down
                     guard: cliffFrontLeft or cliffFrontRight
-                    priority: 3
+                    priority: 4
                     action: |
                       down_angle = wrap180(up_angle + 180.0)
                       turn_sign = turn_direction(down_angle, netAngle)
                       prefer = 0
+                      esc = 0
                   # thesis 3.3.3: an obstacle on the ramp, avoided away from the bumped side - or the
                   # way an edge met earlier says (change AVOID_CLIFFS)
+                  # change GIVE_UP: bumped GIVE_UP times on the way up - a dead end (its high end against a
+                  # wall or a box the detours do not pass): back down, then search on (Drive Down)
+                  - target: Turn Down
+                    guard: GIVE_UP > 0 and (bumpLeft or bumpRight) and climb_bumps + 1 >= GIVE_UP
+                    priority: 3
+                    action: |
+                      retreat = True
+                      down_angle = wrap180(up_angle + 180.0)
+                      turn_sign = turn_direction(down_angle, netAngle)
+                      prefer = 0
+                      esc = 0
                   - target: Up Avoid Backup
                     guard: bumpLeft or bumpRight
                     priority: 2
                     action: |
-                      avoid_sign = 1
-                      if bumpLeft:
-                          avoid_sign = -1
+                      climb_bumps = climb_bumps + 1
+                      if AVOID_GROW == 0 or esc == 0:
+                          avoid_sign = 1
+                          if bumpLeft:
+                              avoid_sign = -1
                       if AVOID_CLIFFS and prefer != 0:
                           avoid_sign = prefer
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
-                      avoid_drive = AVOID_DRIVE
+                      avoid_drive = AVOID_DRIVE + AVOID_GROW * esc
+                      esc = min(esc + 1, 5)
                   # change REALIGN: off the fall line by more than ALIGN_TOL: re-aim
                   - target: Turn Up
                     guard: REALIGN and n >= ALIGN_SETTLE and hill_detected(ax_f, ay_f) and abs(math.degrees(math.atan2(ay_f, ax_f))) > ALIGN_TOL
@@ -622,15 +743,29 @@ statechart:
                       n = n + 1
                       ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
                       ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+                      if esc > 0 and abs(netDistance - d0) >= AVOID_CLEAR:
+                          esc = 0
               - name: Up Avoid Backup
                 # thesis 3.3.3: drive backward
                 on entry: |
                   leftWheelSpeed = -CLIMB_SPEED
                   rightWheelSpeed = -CLIMB_SPEED
+                  stall = 0
+                  last_d = netDistance
                 transitions:
                   - target: Up Avoid Turn
-                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE or (STALL_TICKS > 0 and stall >= STALL_TICKS)
                     action: a0 = netAngle
+                  # change STALL_TICKS: a back-up blocked from behind (no odometry change) ends
+                  # anyway; otherwise the robot pushes backwards for ever ('stuck', design world 92)
+                  - guard: not play and netDistance == last_d
+                    priority: -1
+                    action: stall = stall + 1
+                  - guard: not play and netDistance != last_d
+                    priority: -1
+                    action: |
+                      stall = 0
+                      last_d = netDistance
               - name: Up Avoid Turn
                 # thesis 3.3.3: turn away from the side it was seen on
                 on entry: |
@@ -672,12 +807,15 @@ statechart:
                     guard: AVOID_CLIFFS and (bumpLeft or bumpRight)
                     priority: 1
                     action: |
-                      avoid_sign = -avoid_sign
+                      climb_bumps = climb_bumps + 1
+                      if AVOID_GROW == 0:
+                          avoid_sign = -avoid_sign
                       if prefer != 0:
                           avoid_sign = prefer
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
-                      avoid_drive = AVOID_DRIVE
+                      avoid_drive = AVOID_DRIVE + AVOID_GROW * esc
+                      esc = min(esc + 1, 5)
                   - target: Turn Up
                     guard: abs(netDistance - d0) >= avoid_drive
                     action: turn_sign = turn_direction(up_angle, netAngle)
@@ -695,6 +833,7 @@ statechart:
                   leftWheelSpeed = CLIMB_SPEED
                   rightWheelSpeed = CLIMB_SPEED
                   n = 0
+                  d0 = netDistance
                   flat = 0
                   ax_f = accelX
                   ay_f = accelY
@@ -703,8 +842,27 @@ statechart:
                   # wheels accelerate downhill for ~13 ticks and their specific force cancels part of
                   # the tilt (a 9 deg ramp read as flat: Done on the ramp)
                   - target: Done
-                    guard: not hill_detected(accelX, accelY) and n >= DOWN_SETTLE and flat + 1 >= FLAT_TICKS
+                    guard: not retreat and not hill_detected(accelX, accelY) and n >= DOWN_SETTLE and flat + 1 >= FLAT_TICKS
                     priority: 6
+                  # change GIVE_UP: off a dead end: remember its foot (the position where the climb began,
+                  # the last two kept), mark the cell toward it, and let the grid choose a heading away
+                  - target: Turn
+                    guard: retreat and not hill_detected(accelX, accelY) and n >= DOWN_SETTLE and flat + 1 >= FLAT_TICKS
+                    priority: 6
+                    action: |
+                      if decoys % 2 == 0:
+                          dx1 = x
+                          dy1 = y
+                      else:
+                          dx2 = x
+                          dy2 = y
+                      decoys = decoys + 1
+                      retreat = False
+                      blocked = wrap180(up_angle)
+                      mark_obstacle(x, y, blocked)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
                   # side edges as in Drive Up (change SIDE_STEP); a front cliff going down is an edge too
                   - target: Down Avoid Backup
                     guard: cliffLeft or cliffFrontLeft
@@ -734,14 +892,16 @@ statechart:
                     guard: bumpLeft or bumpRight
                     priority: 3
                     action: |
-                      avoid_sign = 1
-                      if bumpLeft:
-                          avoid_sign = -1
+                      if AVOID_GROW == 0 or esc == 0:
+                          avoid_sign = 1
+                          if bumpLeft:
+                              avoid_sign = -1
                       if AVOID_CLIFFS and prefer != 0:
                           avoid_sign = prefer
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
-                      avoid_drive = AVOID_DRIVE
+                      avoid_drive = AVOID_DRIVE + AVOID_GROW * esc
+                      esc = min(esc + 1, 5)
                   # change REALIGN: down the fall line, the downhill direction is atan2(-accelY, -accelX)
                   - target: Turn Down
                     guard: REALIGN and n >= ALIGN_SETTLE and hill_detected(ax_f, ay_f) and abs(math.degrees(math.atan2(-ay_f, -ax_f))) > ALIGN_TOL
@@ -756,6 +916,8 @@ statechart:
                       n = n + 1
                       ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
                       ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+                      if esc > 0 and abs(netDistance - d0) >= AVOID_CLEAR:
+                          esc = 0
                   - guard: not play and hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -763,14 +925,28 @@ statechart:
                       n = n + 1
                       ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
                       ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+                      if esc > 0 and abs(netDistance - d0) >= AVOID_CLEAR:
+                          esc = 0
               - name: Down Avoid Backup
                 on entry: |
                   leftWheelSpeed = -CLIMB_SPEED
                   rightWheelSpeed = -CLIMB_SPEED
+                  stall = 0
+                  last_d = netDistance
                 transitions:
                   - target: Down Avoid Turn
-                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE
+                    guard: abs(netDistance - d0) >= BACKUP_DISTANCE or (STALL_TICKS > 0 and stall >= STALL_TICKS)
                     action: a0 = netAngle
+                  # change STALL_TICKS: a back-up blocked from behind (no odometry change) ends
+                  # anyway; otherwise the robot pushes backwards for ever ('stuck', design world 92)
+                  - guard: not play and netDistance == last_d
+                    priority: -1
+                    action: stall = stall + 1
+                  - guard: not play and netDistance != last_d
+                    priority: -1
+                    action: |
+                      stall = 0
+                      last_d = netDistance
               - name: Down Avoid Turn
                 on entry: |
                   leftWheelSpeed = -avoid_sign * CLIMB_TURN_SPEED
@@ -806,12 +982,14 @@ statechart:
                     guard: AVOID_CLIFFS and (bumpLeft or bumpRight)
                     priority: 1
                     action: |
-                      avoid_sign = -avoid_sign
+                      if AVOID_GROW == 0:
+                          avoid_sign = -avoid_sign
                       if prefer != 0:
                           avoid_sign = prefer
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
-                      avoid_drive = AVOID_DRIVE
+                      avoid_drive = AVOID_DRIVE + AVOID_GROW * esc
+                      esc = min(esc + 1, 5)
                   - target: Turn Down
                     guard: abs(netDistance - d0) >= avoid_drive
                     action: turn_sign = turn_direction(down_angle, netAngle)
