@@ -1,8 +1,9 @@
 """The improved controller's recovery changes, driven tick by tick with scripted inputs under sismic
 (tests/chart_bench.py; contracts off: the chart's context holds ``math``, which sismic's contract
 snapshots cannot copy): STALL_TICKS (a back-up blocked from behind ends), TILT_HOLD (no
-wall-signal turn while tilted samples are counted) and GIVE_UP (a dead-end ramp: back down, remember
-its foot, search on; its foot met again is a wall). The thesis value of each parameter turns it off,
+wall-signal turn while tilted samples are counted), GIVE_UP (a dead-end ramp: back down, remember its
+foot, search on; its foot met again is an obstacle) and SEARCH_CLIFFS (a cliff sensor in the search is
+an obstacle). The thesis value of each parameter turns it off,
 which is checked too. docs/improved.md gives the trace evidence for each."""
 
 from __future__ import annotations
@@ -117,11 +118,33 @@ def test_give_up_backs_down_a_dead_end_and_remembers_its_foot() -> None:
     assert (b.ctx["decoys"], b.ctx["dx1"], b.ctx["dy1"]) == (1, *foot)
     assert b.ctx["retreat"] is False
     assert b.grid.min() == -1  # the cell toward the dead end is marked
-    # the same foot met again (dead reckoning unchanged): a wall, not a hill
+    # the same foot met again (dead reckoning unchanged): an obstacle, not a hill - backed away from
     b.tick(netAngle=b.ctx["target"])
     assert b.tick() == "Drive"
     states = [b.tick(**TILT) for _ in range(8)]
-    assert "Climb Hill" not in states and states[-1] == "Turn"
+    assert "Climb Hill" not in states and states[-1] == "Bump Backup"
+    assert b.ctx["backup"] == 300  # DECOY_BACKUP
+
+
+def test_give_up_counts_only_bumps_without_clear_driving_between() -> None:
+    b = Bench(GIVE_UP="3")
+    climb_to_drive_up(b)
+    distance, angle = 0, 0
+    for _ in range(2):
+        distance, angle = avoid_once(b, distance, angle)
+    distance += 300  # AVOID_CLEAR of Drive Up without a bump: the box was passed
+    b.tick(netDistance=distance)
+    assert b.ctx["climb_bumps"] == 0
+    distance, angle = avoid_once(b, distance, angle)
+    assert b.ctx["retreat"] is False and b.ctx["climb_bumps"] == 1
+
+
+def test_a_cliff_in_the_search_is_an_obstacle() -> None:
+    b = Bench()
+    b.tick(netDistance=500)
+    assert b.tick(cliffFrontRight=1) == "Bump Backup"  # e.g. the side edge of a decoy's low corner
+    b2 = Bench(SEARCH_CLIFFS="false")
+    assert b2.tick(cliffFrontRight=1) == "Drive"
 
 
 def test_give_up_zero_keeps_avoiding() -> None:

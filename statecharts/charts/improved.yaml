@@ -66,8 +66,10 @@ statechart:
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
     AVOID_GROW: int = 0  # mm added to the avoid drive for each avoidance that follows another within AVOID_CLEAR, which also keeps the side (0: thesis) [0, 1000]
     AVOID_CLEAR: int = 300  # mm of Drive Up / Drive Down without a bump that end a detour [1, 5000]
-    GIVE_UP: int = 0  # bumps on the way up after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis) [0, 1000]
+    GIVE_UP: int = 20  # bumps on the way up, with no AVOID_CLEAR of clear Drive Up between, after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis) [0, 1000]
     DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
+    SEARCH_CLIFFS: bool = True  # a cliff sensor in the search is an obstacle, as a bump (false: thesis, the search reacts to bumps and the wall sensor only)
+    DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
     TILT_HOLD: bool = True  # no wall-signal turn while tilted samples are being counted (false: turn at once, thesis)
     STALL_TICKS: int = 200  # ticks of a back-up without odometry change that end it (0: thesis, back up until the distance) [0, 1000]
     DOWN_SETTLE: int = 40  # ticks of Drive Down before the tilt may end it (the wheels' start) [0, 1000]
@@ -97,7 +99,7 @@ statechart:
     f0: int = 0  # mm, netDistance where the current wall follow began
     follow_next: bool = False  # the next wall is followed (set after a grid turn)
     esc: int = 0  # avoidances in a row without AVOID_CLEAR of clear driving between (at most 5)
-    climb_bumps: int = 0  # bumps on the way up in the current climb
+    climb_bumps: int = 0  # bumps on the way up since the last AVOID_CLEAR of clear Drive Up
     retreat: bool = False  # the current descent leaves a dead end (back to the search, not Done)
     decoys: int = 0  # dead ends remembered so far (the last two are kept)
     dx1: float = 0.0  # cells, foot of the first remembered dead end (odd decoys)
@@ -160,7 +162,7 @@ statechart:
                 transitions:
                   # a bump is certain contact (thesis 3.2.4; checked first)
                   - target: Bump Backup
-                    guard: bumpLeft or bumpRight
+                    guard: bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))
                     priority: 3
                     action: |
                       if abs(netDistance - d0) < 50:
@@ -183,8 +185,9 @@ statechart:
                       mark_track(x, y, wrap180(netAngle), abs(netDistance - d0))
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                  # change GIVE_UP: the foot of a dead end met again is a wall (marked, the grid chooses)
-                  - target: Turn
+                  # change GIVE_UP: the foot of a dead end met again is an obstacle: marked, backed away
+                  # from (DECOY_BACKUP: turning on the foot keeps the robot tilted there), the grid chooses
+                  - target: Bump Backup
                     guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 2
                     action: |
@@ -193,8 +196,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       blocked = wrap180(netAngle)
                       mark_obstacle(x, y, blocked)
-                      target = choose_heading(x, y, blocked)
-                      turn_sign = turn_direction(target, netAngle)
+                      rebump = 0
+                      backup = DECOY_BACKUP
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
                       tilt = 0
                   # thesis 3.2.4 Drive: the wall sensor's Boolean
                   - target: Test for Hill
@@ -222,7 +227,7 @@ statechart:
                   # change HILL_TICKS: the bump is checked before the tilt (the thesis checked the tilt
                   # first and took a collision for the hill, 4.3)
                   - target: Bump Backup
-                    guard: bumpLeft or bumpRight
+                    guard: bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))
                     priority: 4
                     action: |
                       if abs(netDistance - d0) < 50:
@@ -244,7 +249,7 @@ statechart:
                       mark_track(x, y, h0, abs(netDistance - d0))
                       x = advance_x(x, h0, abs(netDistance - d0))
                       y = advance_y(y, h0, abs(netDistance - d0))
-                  - target: Turn
+                  - target: Bump Backup
                     guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, h0, abs(netDistance - d0)) - dx1) * (advance_x(x, h0, abs(netDistance - d0)) - dx1) + (advance_y(y, h0, abs(netDistance - d0)) - dy1) * (advance_y(y, h0, abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, h0, abs(netDistance - d0)) - dx2) * (advance_x(x, h0, abs(netDistance - d0)) - dx2) + (advance_y(y, h0, abs(netDistance - d0)) - dy2) * (advance_y(y, h0, abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
@@ -253,8 +258,10 @@ statechart:
                       y = advance_y(y, h0, abs(netDistance - d0))
                       blocked = wrap180(netAngle)
                       mark_obstacle(x, y, blocked)
-                      target = choose_heading(x, y, blocked)
-                      turn_sign = turn_direction(target, netAngle)
+                      rebump = 0
+                      backup = DECOY_BACKUP
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
                       tilt = 0
                   # change WALL_FOLLOW: every second wall is followed (it leads through doorways and
                   # round the ramp to its foot, where the grid's straight legs rarely arrive)
@@ -368,7 +375,7 @@ statechart:
                   rightWheelSpeed = FOLLOW_SPEED
                 transitions:
                   - target: Bump Backup
-                    guard: (bumpLeft or bumpRight) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and abs(netDistance - f0) >= FOLLOW_DISTANCE
                     priority: 5
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -378,7 +385,7 @@ statechart:
                       h0 = wrap180(netAngle)
                       tilt = 0
                   - target: Follow Backup
-                    guard: bumpLeft or bumpRight
+                    guard: bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))
                     priority: 4
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -392,17 +399,18 @@ statechart:
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                  - target: Turn
+                  - target: Bump Backup
                     guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                      d0 = netDistance
                       blocked = wrap180(netAngle)
                       mark_obstacle(x, y, blocked)
-                      target = choose_heading(x, y, blocked)
-                      turn_sign = turn_direction(target, netAngle)
+                      rebump = 0
+                      backup = DECOY_BACKUP
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
                       tilt = 0
                   # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
                   - target: Turn
@@ -442,7 +450,7 @@ statechart:
                   rightWheelSpeed = FOLLOW_INNER
                 transitions:
                   - target: Bump Backup
-                    guard: (bumpLeft or bumpRight) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and abs(netDistance - f0) >= FOLLOW_DISTANCE
                     priority: 5
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -452,7 +460,7 @@ statechart:
                       h0 = wrap180(netAngle)
                       tilt = 0
                   - target: Follow Backup
-                    guard: bumpLeft or bumpRight
+                    guard: bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))
                     priority: 4
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -466,17 +474,18 @@ statechart:
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                  - target: Turn
+                  - target: Bump Backup
                     guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                      d0 = netDistance
                       blocked = wrap180(netAngle)
                       mark_obstacle(x, y, blocked)
-                      target = choose_heading(x, y, blocked)
-                      turn_sign = turn_direction(target, netAngle)
+                      rebump = 0
+                      backup = DECOY_BACKUP
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
                       tilt = 0
                   # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
                   - target: Turn
@@ -514,7 +523,7 @@ statechart:
                   rightWheelSpeed = FOLLOW_SPEED
                 transitions:
                   - target: Bump Backup
-                    guard: (bumpLeft or bumpRight) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and abs(netDistance - f0) >= FOLLOW_DISTANCE
                     priority: 5
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -524,7 +533,7 @@ statechart:
                       h0 = wrap180(netAngle)
                       tilt = 0
                   - target: Follow Backup
-                    guard: bumpLeft or bumpRight
+                    guard: bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))
                     priority: 4
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -538,17 +547,18 @@ statechart:
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                  - target: Turn
+                  - target: Bump Backup
                     guard: hill_detected(accelX, accelY) and tilt + 1 >= HILL_TICKS and ((decoys > 0 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx1) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy1) <= DECOY_RADIUS * DECOY_RADIUS) or (decoys > 1 and (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) * (advance_x(x, wrap180(netAngle), abs(netDistance - d0)) - dx2) + (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) * (advance_y(y, wrap180(netAngle), abs(netDistance - d0)) - dy2) <= DECOY_RADIUS * DECOY_RADIUS))
                     priority: 3
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
-                      d0 = netDistance
                       blocked = wrap180(netAngle)
                       mark_obstacle(x, y, blocked)
-                      target = choose_heading(x, y, blocked)
-                      turn_sign = turn_direction(target, netAngle)
+                      rebump = 0
+                      backup = DECOY_BACKUP
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
                       tilt = 0
                   # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
                   - target: Turn
@@ -743,8 +753,9 @@ statechart:
                       n = n + 1
                       ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
                       ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
-                      if esc > 0 and abs(netDistance - d0) >= AVOID_CLEAR:
+                      if abs(netDistance - d0) >= AVOID_CLEAR:
                           esc = 0
+                          climb_bumps = 0
               - name: Up Avoid Backup
                 # thesis 3.3.3: drive backward
                 on entry: |
