@@ -48,7 +48,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import lfilter
+from numba import njit
 
 from hillclimb.errors import SimulationError
 
@@ -128,14 +128,19 @@ def resolve(faults: FaultProfile | str) -> FaultProfile:
 
 
 class NoiseSource:
-    """Per-robot random blocks: ``block`` is ``(n, BLOCK, CHANNELS)``; refilled when used up.
+    """Per-robot random blocks: ``block`` is ``(n, blocks · BLOCK, CHANNELS)``; refilled when used up.
 
     :param wall_corr: lag-one correlation of channel 3 (0: a fresh standard normal every tick).
+    :param blocks: how many :data:`BLOCK`-tick blocks one refill draws per robot, one after the other
+        with the same calls (so the same numbers as refilling ``blocks`` times): more ticks per
+        simulator call for small batches (issue 9: a single mission's Python round trip per block).
     """
 
-    def __init__(self, seeds: list[int], *, enabled: bool, wall_corr: float = 0.0) -> None:
+    def __init__(self, seeds: list[int], *, enabled: bool, wall_corr: float = 0.0, blocks: int = 1) -> None:
         if not 0.0 <= wall_corr < 1.0:
             raise SimulationError(f"expected a correlation in [0, 1), got {wall_corr!r}", field="wall_corr")
+        if isinstance(blocks, bool) or not isinstance(blocks, int) or blocks < 1:
+            raise SimulationError(f"expected a positive number of blocks, got {blocks!r}", field="blocks")
         self.enabled = enabled
         self.wall_corr = wall_corr
         # filter state per robot; None until the first block (which starts the process stationary)
@@ -143,8 +148,10 @@ class NoiseSource:
         self._rngs = [np.random.default_rng(np.random.SeedSequence([int(s) & 0xFFFFFFFF, 0xFA]))
                       for s in seeds]
         # a clean profile reads one zero row forever (rates are zero, so zeros change nothing)
-        self.block = np.zeros((len(seeds), BLOCK if enabled else 1, CHANNELS))
-        self.row = BLOCK
+        #: ticks of one refill
+        self.size = BLOCK * blocks
+        self.block = np.zeros((len(seeds), self.size if enabled else 1, CHANNELS))
+        self.row = self.size
         self.refill()
 
     def refill(self) -> None:
@@ -153,8 +160,8 @@ class NoiseSource:
             self.row = 0
             return
         for i, rng in enumerate(self._rngs):
-            self.block[i, :, :4] = rng.standard_normal((BLOCK, 4))
-            self.block[i, :, 4:] = rng.random((BLOCK, 3))
+            for b in range(0, self.size, BLOCK):
+                draw_block(rng, self.block[i, b:b + BLOCK])
         if self.wall_corr > 0:
             self._filter_wall()
         self.row = 0
@@ -162,20 +169,51 @@ class NoiseSource:
     def _filter_wall(self) -> None:
         """Turn channel 3 into x[t] = a·x[t-1] + √(1-a²)·e[t] per robot, carried across blocks."""
         a = self.wall_corr
-        e = self.block[:, :, 3]
+        first = self._wall_state is None
         if self._wall_state is None:
-            # x[0] = e[0]: unit variance from the first tick
-            e[:, 0] /= math.sqrt(1.0 - a * a)
-            self._wall_state = np.zeros((e.shape[0], 1))
-        x, self._wall_state = lfilter([math.sqrt(1.0 - a * a)], [1.0, -a], e, axis=1, zi=self._wall_state)
-        self.block[:, :, 3] = x
+            self._wall_state = np.zeros(self.block.shape[0])
+        wall_filter(self.block, self._wall_state, a, math.sqrt(1.0 - a * a), first)
 
     def take(self) -> int:
         """The row index to use this tick (refilling first when the block is used up)."""
         if not self.enabled:
             return 0
-        if self.row >= BLOCK:
+        if self.row >= self.size:
             self.refill()
         row = self.row
         self.row += 1
         return row
+
+
+@njit(cache=True)
+def wall_filter(block: np.ndarray, state: np.ndarray, a: float, b0: float, first: bool) -> None:
+    """Channel 3 of every robot's block through the first-order filter, in place; ``state``: each
+    robot's filter state, carried across blocks. ``first``: x[0] = e[0] (unit variance from the first
+    tick). The same operations in the same order as ``scipy.signal.lfilter([b0], [1, -a], e,
+    zi=state)`` (the filter this replaced; its direct form II transposed: y = z + b0·x, then
+    z = x·0 − y·(−a)), so the noise is bit-identical — without lfilter's per-call cost (34 ns per
+    robot-tick for one robot)."""
+    minus_a = -a
+    for i in range(block.shape[0]):
+        if first:
+            block[i, 0, 3] /= math.sqrt(1.0 - a * a)
+        z = state[i]
+        for t in range(block.shape[1]):
+            x = block[i, t, 3]
+            y = z + b0 * x
+            z = x * 0.0 - y * minus_a
+            block[i, t, 3] = y
+        state[i] = z
+
+
+@njit(cache=True)
+def draw_block(rng: np.random.Generator, out: np.ndarray) -> None:
+    """One robot's block: ``rng.standard_normal((BLOCK, 4))`` into channels 0–3, then
+    ``rng.random((BLOCK, 3))`` into 4–6, the same values in the same order (numba's Generator runs
+    NumPy's algorithms on the same bit generator), without two temporaries per robot and block."""
+    for t in range(out.shape[0]):
+        for k in range(4):
+            out[t, k] = rng.standard_normal()
+    for t in range(out.shape[0]):
+        for k in range(4, CHANNELS):
+            out[t, k] = rng.random()
