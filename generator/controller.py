@@ -12,7 +12,6 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
-import re
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +23,8 @@ from generator.oi_stream import STATUS_MESSAGES, FrameEncoder, StreamError, enco
 from hillclimb.errors import BuildError, GenerationError, SimulationError
 from sim.engine import Simulator, advance
 from sim.interface import INPUTS_DTYPE
+from statecharts.loader import load_chart
+from statecharts.model import ChartModel
 
 _P = ctypes.c_void_p
 _I32 = ctypes.c_int32
@@ -277,31 +278,26 @@ class CController:
                 for row in self.outputs]
 
 
-#: ``include:`` names in a chart's text (a superset is harmless: it only adds files to the fingerprint)
-_INCLUDE = re.compile(r"""include\s*:\s*["']?([^"'\s,}#]+)""")
-#: per process: (chart path, params) -> (fingerprint of the chart's files, built library)
-_BUILT: dict[tuple[str, tuple[tuple[str, str], ...]], tuple[str, Path]] = {}
+#: per process: (chart path, params) -> (the chart's files as the loader read them, their digest, library)
+_BUILT: dict[tuple[str, tuple[tuple[str, str], ...]], tuple[tuple[Path, ...], str, Path]] = {}
 
 
-def chart_fingerprint(path: Path) -> str | None:
-    """sha256 over the bytes of a chart file and of every file its ``include:`` names (recursively),
-    or ``None`` when one cannot be read (then nothing is cached and loading reports the error)."""
+def files_digest(files: tuple[Path, ...]) -> str | None:
+    """sha256 over the bytes of ``files``, or ``None`` when one cannot be read (then nothing is reused
+    and loading reports the error)."""
     digest = hashlib.sha256()
-    seen: set[Path] = set()
-    todo = [Path(path)]
-    while todo:
-        file = todo.pop()
+    for file in files:
         try:
-            real = file.resolve()
-            if real in seen:
-                continue
-            seen.add(real)
-            data = real.read_bytes()
-        except (OSError, ValueError):
+            digest.update(str(file).encode() + b"\0" + file.read_bytes() + b"\0")
+        except OSError:
             return None
-        digest.update(str(real).encode() + b"\0" + data + b"\0")
-        todo.extend(file.parent / name for name in _INCLUDE.findall(data.decode("utf-8", "replace")))
     return digest.hexdigest()
+
+
+def _chart_files(model: ChartModel) -> tuple[Path, ...]:
+    """The YAML files a loaded chart came from: its own and every included one (the loader's record)."""
+    names = {model.source} | {s.file for s in model.states.values()}
+    return tuple(sorted(Path(n).resolve() for n in names if n))
 
 
 def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, contracts: bool = False,
@@ -309,11 +305,11 @@ def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, cont
     """Generate C from ``chart``, build it and load it: the ``create_controller("c", ...)`` entry.
 
     The build is cached by the hash of the generated sources (:func:`generator.build.build`), so the
-    same chart with the same ``params`` compiles once; and per process by the chart's path, ``params``
-    and :func:`chart_fingerprint` (its bytes and its includes'), so a sweep's worker loads and
-    generates a chart once, not per task (issue 9: that was 0.16 s per generated world). ``contracts``
-    is accepted for the common signature: contracts are checked by sismic, the generated C carries
-    none. ``seed`` is unused (the controller is deterministic).
+    same chart with the same ``params`` compiles once; and per process by the chart's path and
+    ``params`` while the files the loader read for it (its own and its includes') are unchanged, so a
+    sweep's worker loads and generates a chart once, not per task (issue 9: that was 0.16 s per
+    generated world). ``contracts`` is accepted for the common signature: contracts are checked by
+    sismic, the generated C carries none. ``seed`` is unused (the controller is deterministic).
 
     :raises GenerationError: the generator core is not available or cannot translate the chart.
     :raises BuildError: the compiler is missing or fails.
@@ -331,17 +327,22 @@ def from_chart(chart: Any, *, n: int, params: dict[str, str] | None = None, cont
 
         chart = DEFAULT_CHART
     overrides = {k: str(v) for k, v in (params or {}).items()}
-    fingerprint = chart_fingerprint(Path(chart)) if isinstance(chart, (str, Path)) else None
-    key = (str(Path(chart).resolve()), tuple(sorted(overrides.items()))) if fingerprint else None
+    given_model = isinstance(chart, ChartModel)
+    key = None if given_model else (str(Path(chart).resolve()), tuple(sorted(overrides.items())))
     known = _BUILT.get(key) if key else None
-    if known is not None and known[0] == fingerprint and known[1].is_file():
-        library = known[1]
+    if known is not None and files_digest(known[0]) == known[1] and known[2].is_file():
+        library = known[2]
     else:
+        model = chart if given_model else load_chart(chart, params=overrides)
         with tempfile.TemporaryDirectory(prefix="hillclimb-c-") as tmp:
-            generate(chart, Path(tmp), params=overrides)
+            # a model given with params: generate's own error (params apply when loading)
+            generate(model, Path(tmp), params=overrides if given_model else None)
             library = build(Path(tmp))
-        if key is not None and fingerprint is not None:
-            _BUILT[key] = (fingerprint, library)
+        if key is not None:
+            files = _chart_files(model)
+            digest = files_digest(files)
+            if digest is not None:
+                _BUILT[key] = (files, digest, library)
     controller = CController(n, library=library, via_stream=via_stream)
     controller.params = overrides
     return controller
