@@ -64,9 +64,8 @@ from sim.kinematics import (
     S_Y,
     S_Z,
     change_surface,
-    entered_ramp,
     frame,
-    to_ramp,
+    leave_floor,
     wheel_travel,
 )
 from sim.referee import RUNNING, judge_motion, judge_phase
@@ -279,10 +278,8 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 st[S_IMPL] = a * (-nx * s + ny * c)
             # a contact starts with a push into the obstacle and lasts while within the slop
             st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
-            if surf == 0:  # the floor half of change_surface without its call
-                r = entered_ramp(ramps, st[S_U], st[S_V])
-                if r >= 0:
-                    to_ramp(st, ramps, r)
+            if surf == 0:  # on the floor only ramp entry can happen (change_surface's floor half)
+                leave_floor(st, ramps)
             elif change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
                 fell = True
                 break

@@ -144,15 +144,21 @@ def entered_ramp(ramps: np.ndarray, x: float, y: float) -> int:
 
 
 @njit(cache=True)
+def leave_floor(state: np.ndarray, ramps: np.ndarray) -> None:
+    """The floor half of :func:`change_surface`: onto the ramp whose footprint the centre entered."""
+    r = entered_ramp(ramps, state[S_U], state[S_V])
+    if r >= 0:
+        to_ramp(state, ramps, r)
+
+
+@njit(cache=True)
 def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: np.ndarray, lo: int,
                    hi: int, index: np.ndarray) -> bool:
     """Apply floor↔ramp transitions (``segs[lo:hi]``: the floor's ``COLLIDE`` rows, see
     :func:`floor_clear`); returns True when the centre is over a drop (the robot fell)."""
     surf = int(state[S_SURF])
     if surf == 0:
-        r = entered_ramp(ramps, state[S_U], state[S_V])
-        if r >= 0:
-            to_ramp(state, ramps, r)
+        leave_floor(state, ramps)
         return False
     ramp = ramps[surf - 1]
     u, v = state[S_U], state[S_V]
