@@ -12,9 +12,15 @@ What the robot meets on it (the kernels below, called from hooks in :mod:`sim.en
   on the terrain; a contact whose ground lies more than ``wheel_drop_depth`` below the tangent plane at
   the centre hangs (its wheel-drop switch fires) and does not tilt the body. z and tilt follow, so the
   accelerometer reads gravity projected on the body frame: on a plane tilted θ, ax² + ay² = sin²θ.
-* **Walls** — ground steeper than :data:`MAX_SLOPE_DEG` that rises above the body's ground clearance
-  (``SimConfig.body_clearance``) at its rim (radius 0.165 m) blocks the body (the motion is cut back
-  to the contact and slides along it), fires the bumper
+* **Traction** — the drive wheels cannot drive up ground rising more steeply than
+  :data:`MAX_SLOPE_DEG` along their path (:func:`grip`): the robot does not advance (the wheels spin;
+  it still turns), and it drives down or across such ground freely. The wall test alone let a robot
+  climb any slope that steepens gradually enough for the bumper to clear each bend (thesis controller
+  seeds 3 and 5 of ``cybersim-terrain-thesis`` drove onto 21–24° mound sides, improved onto 38°).
+  It does not slide: braked rubber wheels hold it up to the drop limit (see :data:`DROP_SLOPE_DEG`).
+* **Walls** — ground steeper than :data:`MAX_SLOPE_DEG` that rises outward above the body's ground
+  clearance (``SimConfig.body_clearance``) at its rim (radius 0.165 m) blocks the body (the motion is
+  cut back to the contact and slides along it), fires the bumper
   on that side and counts as a collision (accelerometer deceleration, :mod:`sim.contacts`). Vertical
   faces of the mesh become such slopes across one cell, so every step higher than ``cell·tan(limit)``
   is a wall from below.
@@ -51,7 +57,9 @@ from sim.robot import BODY_RADIUS
 MAX_SLOPE_DEG = 20.0
 #: ground steeper than this under the centre of mass is the face of a drop (a fall), degrees: far
 #: steeper than anything drivable, and what a vertical step of more than one cell's width (2 cm)
-#: becomes in the height field
+#: becomes in the height field. Below it the robot does not slide: that takes a static friction
+#: coefficient μ ≥ tan 45° = 1 for the braked drive wheels, the top of dry rubber's usual 0.5–1.0
+#: (not known for CyberSim's ODE material); with μ = 0.5 it would slide on ground above 26.6°
 DROP_SLOPE_DEG = 45.0
 #: default grid spacing of imported terrain, m (well below the 8 cm between the front cliff sensors)
 CELL = 0.02
@@ -319,6 +327,19 @@ def travel_factor(cfg: np.ndarray, x: float, y: float, c: float, s: float) -> fl
 
 
 @njit(cache=True)
+def grip(cfg: np.ndarray, x: float, y: float, c: float, s: float, ds: float) -> bool:
+    """The drive wheels at centre (x, y), heading (c, s), can drive ``ds`` (m, negative: backwards): the
+    ground under them does not rise along that direction more steeply than the traction limit
+    (:data:`MAX_SLOPE_DEG`). Past it the wheels spin: the robot does not advance (it still turns, and it
+    drives down or across such ground freely)."""
+    lx, ly = -s * _WHEEL_HALF, c * _WHEEL_HALF
+    _hl, gxl, gyl = sample(cfg, x + lx, y + ly)
+    _hr, gxr, gyr = sample(cfg, x - lx, y - ly)
+    rise = 0.5 * ((gxl + gxr) * c + (gyl + gyr) * s)  # grade of the path under the two wheels
+    return (rise if ds >= 0.0 else -rise) <= cfg[C_SIZE + T_TAN]
+
+
+@njit(cache=True)
 def over_drop(cfg: np.ndarray, x: float, y: float) -> bool:
     """Ground at (x, y) steeper than :data:`DROP_SLOPE_DEG`: the face of a drop (the centre of mass
     there falls)."""
@@ -338,7 +359,12 @@ def _rim_hit(cfg: np.ndarray, px: float, py: float, reach: float, k: int, zc: fl
     ux, uy = _RIM_C[k], _RIM_S[k]
     h, gx, gy = sample(cfg, px + reach * ux, py + reach * uy)
     t = cfg[b + T_TAN]
-    return gx * gx + gy * gy > t * t and h - zc - reach * (gxc * ux + gyc * uy) > cfg[b + T_CLEAR]
+    # only ground rising outward is a face the rim runs into; steep ground falling away outward that
+    # lies above the plane is ground the body stands over where the terrain bends up under it (the
+    # foot of a slope behind a robot that has driven onto it): a support, not a wall (it blocked every
+    # move of a robot on a slope steeper than the limit, which then froze)
+    return (gx * gx + gy * gy > t * t and gx * ux + gy * uy > 0.0
+            and h - zc - reach * (gxc * ux + gyc * uy) > cfg[b + T_CLEAR])
 
 
 @njit(cache=True)

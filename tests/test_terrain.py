@@ -195,3 +195,59 @@ def test_a_world_without_terrain_keeps_the_plain_settings_vector() -> None:
     world = world_of(slope_mesh(12.0), StartPose(1.0, 2.0, 0.0))
     flat = replace(world, terrain=None)
     assert Simulator(flat, seeds=[0]).cfg.shape[0] < Simulator(world, seeds=[0]).cfg.shape[0]
+
+
+def plane_mesh(angle_deg: float) -> np.ndarray:
+    """A 6 m × 4 m plane rising ``angle_deg`` in +x from z = 0 at x = 0."""
+    top = 6.0 * math.tan(math.radians(angle_deg))
+    return np.asarray(quad((0, 0, 0), (6, 0, top), (6, 4, top), (0, 4, 0)), dtype=float)
+
+
+def test_on_a_plane_steeper_than_the_limit_the_robot_drives_down_and_across_not_up() -> None:
+    # traction (sim.terrain.grip): on 25° > the 20° limit the wheels cannot drive up; the plane the
+    # robot stands on is no wall, so every other direction is free. Before the fix it drove straight up.
+    assert MAX_SLOPE_DEG < 25.0
+    start = StartPose(3.0, 2.0, 0.0)
+    headings = {"up": 0.0, "down": math.pi, "across": 0.5 * math.pi, "up-across": math.radians(50.0)}
+    poses = [replace(start, heading=h) for h in headings.values()]
+    results = drive(world_of(plane_mesh(25.0), start, cell=0.05), poses, 100, 5.0)
+    moved = {}
+    for name, r in zip(headings, results, strict=True):
+        assert r.trace is not None and r.collisions == 0
+        moved[name] = float(np.hypot(*(r.trace.pose[-1, :2] - r.trace.pose[0, :2])))
+    assert moved["up"] < 1e-9
+    assert moved["down"] > 0.4 and moved["across"] > 0.4
+    # 50° off the fall line the path rises atan(tan 25° · cos 50°) = 16.6°: climbable
+    assert moved["up-across"] > 0.4
+    # wheels turning, body fixed: turning in place still works (the heading changes)
+    turn = mission.run_missions(world_of(plane_mesh(25.0), start, cell=0.05),
+                                ScriptedController([(3.0, -100, 100, PHASE_SEARCH)]), seeds=[0], max_time=3.0,
+                                start_poses=[start], record=True)[0]
+    assert turn.trace is not None and abs(turn.trace.pose[-1, 3]) > 0.5
+
+
+def test_a_slope_that_steepens_gradually_is_climbed_only_to_the_traction_limit() -> None:
+    # 22° steepening to 35°: each bend is gentle enough for the bumper (the 15 mm clearance clears
+    # it), so only traction stops the climb. Before the fix the robot drove up onto the 35° part; it
+    # then stood on 22° ground rising above its body plane behind it, which blocked backing off.
+    t22, t35 = math.tan(math.radians(22.0)), math.tan(math.radians(35.0))
+    z1, z2 = 0.5 * t22, 0.5 * t22 + 1.5 * t35
+    tris = np.asarray(quad((0, 0, 0), (2, 0, 0), (2, 4, 0), (0, 4, 0))
+                      + quad((2, 0, 0), (2.5, 0, z1), (2.5, 4, z1), (2, 4, 0))
+                      + quad((2.5, 0, z1), (4, 0, z2), (4, 4, z2), (2.5, 4, z1)), dtype=float)
+    start = StartPose(1.5, 2.0, 0.0)
+    world = world_of(tris, start)
+    up = drive(world, [start], 100, 20.0)[0]
+    assert up.trace is not None
+    x = up.trace.pose[:, 0]
+    # the wheels (at the centre's x) stop where the ground under them reaches 20°: the first cell of
+    # the 22° slope, 2 cm past its foot at most
+    assert 2.0 < x.max() < 2.02
+    assert up.collisions == 0 and up.outcome == "timeout"
+    # placed on the 22° part with the caster on the 35° part (as a robot that had got there): it can
+    # back down, and cannot drive on up
+    on = StartPose(2.45, 2.0, 0.0)
+    back, fwd = drive(world, [on], -100, 3.0)[0], drive(world, [on], 100, 3.0)[0]
+    assert back.trace is not None and fwd.trace is not None
+    assert back.trace.pose[-1, 0] < 2.45 - 0.2
+    assert abs(fwd.trace.pose[-1, 0] - 2.45) < 1e-9

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -91,3 +92,55 @@ def test_the_thesis_controller_drives_up_the_ramp(ramps_and_hills: tuple[World, 
     tilt2 = rec["accelX"][on_slope] ** 2 + rec["accelY"][on_slope] ** 2
     assert np.allclose(tilt2, math.sin(math.radians(10.8)) ** 2, rtol=0.03)
     assert not rec["cliffFrontLeft"][on_slope].any()
+
+
+def unexplained_still_runs(world: World, trace: Any, seconds: float) -> list[tuple[float, float, str]]:
+    """Runs of at least ``seconds`` in which the wheels command a translation, the pose does not
+    change, and nothing explains it: no front bumper pressed while driving forward (a wall the robot
+    faces), grip of the drive wheels in the commanded direction (sim.terrain.grip: the traction limit)
+    and not both drive wheels over a drop."""
+    from sim.engine import Simulator
+    from sim.terrain import grip
+
+    cfg = Simulator(world, seeds=[0]).cfg
+    pose, rec = trace.pose, trace.inputs
+    ds = trace.left.astype(float) + trace.right.astype(float)
+    step = np.r_[np.inf, np.hypot(np.diff(pose[:, 0]), np.diff(pose[:, 1]))]
+    runs, start = [], None
+    for k in range(len(trace)):
+        x, y, h = pose[k, 0], pose[k, 1], pose[k, 3]
+        held = ((ds[k] > 0 and (rec["bumpLeft"][k] or rec["bumpRight"][k]))
+                or (rec["wheeldropLeft"][k] and rec["wheeldropRight"][k])
+                or (ds[k] != 0 and not grip(cfg, x, y, math.cos(h), math.sin(h), ds[k])))
+        frozen = ds[k] != 0 and step[k] < 1e-9 and not held
+        if frozen and start is None:
+            start = k
+        elif not frozen and start is not None:
+            if trace.time[k - 1] - trace.time[start] >= seconds:
+                runs.append((float(trace.time[start]), float(trace.time[k - 1]), trace.states()[start]))
+            start = None
+    if start is not None and trace.time[-1] - trace.time[start] >= seconds:
+        runs.append((float(trace.time[start]), float(trace.time[-1]), trace.states()[start]))
+    return runs
+
+
+def test_no_freeze_on_ground_steeper_than_the_limit(ramps_and_hills: tuple[World, list[str]]) -> None:
+    # cybersim-terrain-thesis seed 3 (C controller, thesis faults, the spec's start jitter): Drive took
+    # the robot up a 21.9° mound side (the rim test let ground steeper than the limit be climbed where it
+    # steepens gradually) until it bumped a 39° face; then in Bump Backup the pose did not change for
+    # 600 s with the wheels turning backwards — the slope behind it counted as a wall — and the referee
+    # said `stuck` at 818 s. Now traction stops the climb at the limit and backing off is free.
+    from sim.controllers import create_controller
+    from sim.faults import FaultProfile
+    from sim.mission import start_jitter
+
+    world = ramps_and_hills[0]
+    pose = start_jitter(world, seed=3, position_sd=0.05, heading_sd=math.radians(10.0))
+    result = mission.run_missions(world, create_controller("c", n=1), seeds=[3], start_poses=[pose],
+                                  faults=FaultProfile.named("thesis"), max_time=400.0, record=True)[0]
+    assert result.trace is not None
+    assert unexplained_still_runs(world, result.trace, 20.0) == []
+    # it met the mound: the backup after the bump moved the robot
+    states = result.trace.states()
+    assert "Bump Backup" in states
+    assert result.trace.pose[:, 2].max() < 0.1
