@@ -66,8 +66,10 @@ RIM_POINTS = 24
 CONTACT_SLOP = 0.001
 
 # terrain block of the settings vector, offsets from C_SIZE
-T_X0, T_Y0, T_CELL, T_NX, T_NY, T_TAN, T_SENSOR, T_HILL, T_CLEAR, T_DROP = range(10)
-T_HEAD = 10
+T_X0, T_Y0, T_CELL, T_NX, T_NY, T_TAN, T_SENSOR, T_HILL, T_CLEAR, T_DROP, T_BNX, T_BNY = range(12)
+T_HEAD = 12
+#: cells per side of a block of the coarse maximum grid the IR ray skips over (after the heights)
+RAY_BLOCK = 16
 
 _RIM_C = np.cos(np.arange(RIM_POINTS) * (2.0 * math.pi / RIM_POINTS))
 _RIM_S = np.sin(np.arange(RIM_POINTS) * (2.0 * math.pi / RIM_POINTS))
@@ -118,7 +120,37 @@ class Terrain:
         head[T_HILL] = math.sin(math.radians(HILL_TILT_DEG)) ** 2
         head[T_CLEAR] = body_clearance
         head[T_DROP] = math.tan(math.radians(DROP_SLOPE_DEG))
-        return np.concatenate([head, self.heights.ravel()])
+        blocks = self.block_max()
+        head[T_BNY], head[T_BNX] = blocks.shape
+        return np.concatenate([head, self.heights.ravel(), blocks.ravel(), self.block_steep().ravel()])
+
+    def block_steep(self) -> np.ndarray:
+        """1.0 for each :data:`RAY_BLOCK`-cell block with a cell whose bilinear gradient may exceed the
+        slope limit (an edge gradient above tan(limit)/√2: the gradient inside a cell is at most √2 times
+        its steepest edge's), else 0.0: walls, drops and bumpers are only looked for near such blocks."""
+        ny, nx = self.heights.shape
+        limit = math.tan(math.radians(self.max_slope_deg)) / math.sqrt(2.0)
+        g = np.tan(np.radians(self.slopes_deg())) > limit
+        bny, bnx = -(-(ny - 1) // RAY_BLOCK), -(-(nx - 1) // RAY_BLOCK)
+        out = np.zeros((bny, bnx))
+        for j in range(bny):
+            for i in range(bnx):
+                cells = g[j * RAY_BLOCK:(j + 1) * RAY_BLOCK, i * RAY_BLOCK:(i + 1) * RAY_BLOCK]
+                out[j, i] = float(cells.any())
+        return out
+
+    def block_max(self) -> np.ndarray:
+        """Highest node of each :data:`RAY_BLOCK` × :data:`RAY_BLOCK`-cell block (its border nodes
+        included), shape ``(ceil((ny − 1) / B), ceil((nx − 1) / B))``: the ray skips blocks it passes
+        above."""
+        ny, nx = self.heights.shape
+        bny, bnx = -(-(ny - 1) // RAY_BLOCK), -(-(nx - 1) // RAY_BLOCK)
+        out = np.empty((bny, bnx))
+        for j in range(bny):
+            for i in range(bnx):
+                out[j, i] = self.heights[j * RAY_BLOCK:(j + 1) * RAY_BLOCK + 1,
+                                         i * RAY_BLOCK:(i + 1) * RAY_BLOCK + 1].max()
+        return out
 
 
 def check_heights(heights: object, *, origin: tuple[float, float], cell: float, max_slope_deg: float,
@@ -342,6 +374,26 @@ def _rim_hit(cfg: np.ndarray, px: float, py: float, reach: float, k: int, zc: fl
 
 
 @njit(cache=True)
+def near_steep(cfg: np.ndarray, px: float, py: float, reach: float) -> bool:
+    """Some cell within ``reach`` of (px, py) (its bounding square) may be steeper than the limit
+    (:meth:`Terrain.block_steep`); False means no wall, drop or bumper contact there."""
+    b = C_SIZE
+    cell = cfg[b + T_CELL]
+    nx, ny = int(cfg[b + T_NX]), int(cfg[b + T_NY])
+    bnx, bny = int(cfg[b + T_BNX]), int(cfg[b + T_BNY])
+    base = b + T_HEAD + nx * ny + bnx * bny
+    i0 = min(max(int((px - reach - cfg[b + T_X0]) / cell) - 1, 0), nx - 2) // RAY_BLOCK
+    i1 = min(max(int((px + reach - cfg[b + T_X0]) / cell) + 1, 0), nx - 2) // RAY_BLOCK
+    j0 = min(max(int((py - reach - cfg[b + T_Y0]) / cell) - 1, 0), ny - 2) // RAY_BLOCK
+    j1 = min(max(int((py + reach - cfg[b + T_Y0]) / cell) + 1, 0), ny - 2) // RAY_BLOCK
+    for j in range(j0, j1 + 1):
+        for i in range(i0, i1 + 1):
+            if cfg[base + j * bnx + i] > 0.0:
+                return True
+    return False
+
+
+@njit(cache=True)
 def body_plane(cfg: np.ndarray, px: float, py: float, c: float, s: float) -> tuple[float, float, float]:
     """The body plane of :func:`support` (the pose's: contacts hanging more than ``wheel_drop_depth``
     do not tilt it) as centre height and world gradient (dz/dx, dz/dy)."""
@@ -354,6 +406,8 @@ def rim_contacts(cfg: np.ndarray, px: float, py: float, c: float, s: float, reac
         int, float, float]:
     """Rim points at ``reach`` from (px, py), heading (c, s), touching a wall (:func:`_rim_hit`): their
     number and the sum of their directions."""
+    if not near_steep(cfg, px, py, reach):
+        return 0, 0.0, 0.0
     zc, gxc, gyc = body_plane(cfg, px, py, c, s)
     count, sx, sy = 0, 0.0, 0.0
     for k in range(RIM_POINTS):
@@ -371,6 +425,8 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     """Stop a sub-step's move (x0, y0) → (x1, y1), heading (c, s) (already resolved against the
     segments) at walls, sliding along them; the same tuple as :func:`sim.contacts.resolve_xy`."""
     if over_drop(cfg, x1, y1):  # the centre of mass goes over a drop: nothing holds the body (it falls)
+        return contact, approach, nx, ny, x1, y1
+    if not near_steep(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP):
         return contact, approach, nx, ny, x1, y1
     count, sx, sy = rim_contacts(cfg, x1, y1, c, s, BODY_RADIUS)
     if count == 0:
@@ -413,6 +469,8 @@ def bumps(cfg: np.ndarray, px: float, py: float, c: float, s: float, both_cone: 
     """Bumpers pressed by steep rising ground touching the front half of the body."""
     left, right = False, False
     reach = BODY_RADIUS + CONTACT_SLOP
+    if not near_steep(cfg, px, py, reach):
+        return left, right
     zc, gxc, gyc = body_plane(cfg, px, py, c, s)
     for k in range(RIM_POINTS):
         ux, uy = _RIM_C[k], _RIM_S[k]
@@ -441,10 +499,31 @@ def ray(cfg: np.ndarray, pose: np.ndarray, max_range: float) -> float:
     dx = (pose[1, 0] - pose[2, 0]) * r
     dy = (pose[1, 1] - pose[2, 1]) * r
     dz = (pose[1, 2] - pose[2, 2]) * r
-    step = cfg[b + T_CELL]  # one cell per step; the crossing is interpolated linearly below
+    cell = cfg[b + T_CELL]
+    x0, y0 = cfg[b + T_X0], cfg[b + T_Y0]
+    nx, ny = int(cfg[b + T_NX]), int(cfg[b + T_NY])
+    bnx, bny = int(cfg[b + T_BNX]), int(cfg[b + T_BNY])
+    blocks = b + T_HEAD + nx * ny
+    size = RAY_BLOCK * cell
+    xmax, ymax = x0 + (nx - 1) * cell, y0 + (ny - 1) * cell
+    step = cell  # one cell per step; the crossing is interpolated linearly below
     prev = oz - sample(cfg, ox, oy)[0]
     t = 0.0
     while t < max_range:
+        px, py = ox + t * dx, oy + t * dy
+        if x0 <= px < xmax and y0 <= py < ymax:
+            # skip the rest of a block the ray passes above (its highest node is below the ray's
+            # lowest point in it)
+            bi, bj = min(int((px - x0) / size), bnx - 1), min(int((py - y0) / size), bny - 1)
+            ex = ((x0 + (bi + 1) * size - px) / dx if dx > 0.0 else
+                  (x0 + bi * size - px) / dx if dx < 0.0 else math.inf)
+            ey = ((y0 + (bj + 1) * size - py) / dy if dy > 0.0 else
+                  (y0 + bj * size - py) / dy if dy < 0.0 else math.inf)
+            exit_t = max(0.0, min(ex, ey))
+            if oz + t * dz + min(0.0, dz * exit_t) > cfg[blocks + bj * bnx + bi] and exit_t > step:
+                t = min(t + exit_t + 1e-9, max_range)
+                prev = oz + t * dz - sample(cfg, ox + t * dx, oy + t * dy)[0]
+                continue
         t += step
         gap = oz + t * dz - sample(cfg, ox + t * dx, oy + t * dy)[0]
         if gap <= 0.0:
