@@ -15,6 +15,10 @@ Outcomes:
 * ``timeout`` — the time cap was reached;
 * ``error`` — the controller raised.
 
+On mesh terrain (:mod:`sim.terrain`) "on a ramp" means standing on ground tilted at least
+``HILL_TILT_DEG`` (5°), "the top" a front cliff sensor over a drop after that, and "back on the floor"
+z ≤ ``max_step``.
+
 Search time is the first tick in PHASE_CLIMB; mission time is when the run ended.
 """
 
