@@ -144,3 +144,36 @@ def test_no_freeze_on_ground_steeper_than_the_limit(ramps_and_hills: tuple[World
     states = result.trace.states()
     assert "Bump Backup" in states
     assert result.trace.pose[:, 2].max() < 0.1
+
+
+def test_skipping_blocks_changes_no_result(ramps_and_hills: tuple[World, list[str]],
+                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    # the IR ray skips samples above their block's highest node, the rim and bumper tests skip ground
+    # far from steep cells (sim.terrain.BLOCK_SKIP): every trace array is the same bit for bit without
+    import hashlib
+
+    import sim.terrain
+    from sim.controllers import create_controller
+    from sim.mission import start_jitter
+
+    world = ramps_and_hills[0]
+    seeds = [0, 3, 9, 11]
+    poses = [start_jitter(world, seed=s, position_sd=0.05, heading_sd=math.radians(10.0)) for s in seeds]
+
+    def digests() -> list[dict[str, str]]:
+        results = mission.run_missions(world, create_controller("c", n=len(seeds)), seeds=seeds,
+                                       start_poses=poses, faults="thesis", max_time=300.0, record=True)
+        out = []
+        for r in results:
+            assert r.trace is not None
+            out.append({k: hashlib.sha256(getattr(r.trace, k).tobytes()).hexdigest()
+                        for k in ("pose", "inputs", "left", "right", "state")})
+            out[-1]["outcome"] = r.outcome
+            # the wall IR saw rising ground: samples after skipped ones took part in a hit
+            assert (r.trace.inputs["wallSignal"] > 0).any()
+        return out
+
+    assert sim.terrain.BLOCK_SKIP
+    skipped = digests()
+    monkeypatch.setattr(sim.terrain, "BLOCK_SKIP", False)
+    assert digests() == skipped
