@@ -75,13 +75,13 @@ from sim.sensors import CLIFF_F, CLIFF_L, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.spatial import build_index
 from sim.terrain import (
     body_plane,
-    grip,
     has_terrain,
     over_drop,
     resolve_terrain,
     sample,
     terrain_frame,
     travel_factor,
+    wheel_grip,
 )
 from sim.world.model import StartPose, World
 
@@ -246,6 +246,8 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                     sl = 0.0
                 if not ground_r:
                     sr = 0.0
+                if terrain and surf == 0:  # mesh terrain: nor up ground past the traction limit
+                    sl, sr = wheel_grip(cfg, st[S_U], st[S_V], st[S_H], sl, sr)
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
@@ -253,10 +255,9 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             mx, my = ds * ch, ds * sh
             x0, y0 = st[S_U], st[S_V]
             kt = 1.0
-            if terrain and surf == 0:  # mesh terrain: horizontal share of the distance driven; no
-                kt = travel_factor(cfg, x0, y0, ch, sh)  # advance up ground past the traction limit
-                g = kt if grip(cfg, x0, y0, ch, sh, ds) else 0.0
-                mx, my = mx * g, my * g
+            if terrain and surf == 0:  # mesh terrain: horizontal share of the distance driven
+                kt = travel_factor(cfg, x0, y0, ch, sh)
+                mx, my = mx * kt, my * kt
             contact, approach, nx, ny, x1, y1 = resolve_xy(x0 + mx, y0 + my, segs, bounds[surf, 0],
                                                            bounds[surf, 2], mx, my, index, 2 * surf)
             if terrain and surf == 0:  # mesh terrain: steep rising ground is a wall (sim.terrain)

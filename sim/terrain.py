@@ -12,9 +12,9 @@ What the robot meets on it (the kernels below, called from hooks in :mod:`sim.en
   on the terrain; a contact whose ground lies more than ``wheel_drop_depth`` below the tangent plane at
   the centre hangs (its wheel-drop switch fires) and does not tilt the body. z and tilt follow, so the
   accelerometer reads gravity projected on the body frame: on a plane tilted θ, ax² + ay² = sin²θ.
-* **Traction** — the drive wheels cannot drive up ground rising more steeply than
-  :data:`MAX_SLOPE_DEG` along their path (:func:`grip`): the robot does not advance (the wheels spin;
-  it still turns), and it drives down or across such ground freely. The wall test alone let a robot
+* **Traction** — a drive wheel cannot drive up ground rising more steeply than :data:`MAX_SLOPE_DEG`
+  along its path (:func:`wheel_grip`): it spins in place and the robot pivots about it (both: it does
+  not advance); down or across such ground it drives freely. The wall test alone let a robot
   climb any slope that steepens gradually enough for the bumper to clear each bend (thesis controller
   seeds 3 and 5 of ``cybersim-terrain-thesis`` drove onto 21–24° mound sides, improved onto 38°).
   It does not slide: braked rubber wheels hold it up to the drop limit (see :data:`DROP_SLOPE_DEG`).
@@ -371,16 +371,24 @@ def travel_factor(cfg: np.ndarray, x: float, y: float, c: float, s: float) -> fl
 
 
 @njit(cache=True)
-def grip(cfg: np.ndarray, x: float, y: float, c: float, s: float, ds: float) -> bool:
-    """The drive wheels at centre (x, y), heading (c, s), can drive ``ds`` (m, negative: backwards): the
-    ground under them does not rise along that direction more steeply than the traction limit
-    (:data:`MAX_SLOPE_DEG`). Past it the wheels spin: the robot does not advance (it still turns, and it
-    drives down or across such ground freely)."""
+def wheel_grip(cfg: np.ndarray, x: float, y: float, h: float, sl: float, sr: float) -> tuple[float, float]:
+    """The travels ``sl``, ``sr`` (m) of the left and right drive wheels of a robot at centre (x, y),
+    heading ``h``, that their ground lets them drive: a wheel whose ground rises along its direction of
+    travel more steeply than the traction limit (:data:`MAX_SLOPE_DEG`) spins in place (travel 0), as a
+    wheel over a drop does (sim.engine), and the robot pivots about it; down or across such ground it
+    drives freely."""
+    c, s = math.cos(h), math.sin(h)
     lx, ly = -s * _WHEEL_HALF, c * _WHEEL_HALF
+    t = cfg[C_SIZE + T_TAN]
     _hl, gxl, gyl = sample(cfg, x + lx, y + ly)
+    rise = gxl * c + gyl * s  # grade of the ground under the wheel along the heading
+    if (rise if sl >= 0.0 else -rise) > t:
+        sl = 0.0
     _hr, gxr, gyr = sample(cfg, x - lx, y - ly)
-    rise = 0.5 * ((gxl + gxr) * c + (gyl + gyr) * s)  # grade of the path under the two wheels
-    return (rise if ds >= 0.0 else -rise) <= cfg[C_SIZE + T_TAN]
+    rise = gxr * c + gyr * s
+    if (rise if sr >= 0.0 else -rise) > t:
+        sr = 0.0
+    return sl, sr
 
 
 @njit(cache=True)
@@ -395,20 +403,20 @@ def over_drop(cfg: np.ndarray, x: float, y: float) -> bool:
 @njit(cache=True)
 def _rim_hit(cfg: np.ndarray, px: float, py: float, reach: float, k: int, zc: float, gxc: float,
              gyc: float) -> bool:
-    """Rim point ``k`` at ``reach`` from the centre (px, py) touches a wall: the ground there is steeper
-    than the limit and higher than the body's ground clearance above the body plane (height ``zc`` at
-    the centre, gradient (gxc, gyc), see :func:`body_plane`) — where the bumper's lower edge meets it.
-    A drop seen from above is steep too, but lies below the plane."""
+    """Rim point ``k`` at ``reach`` from the centre (px, py) touches a wall: the ground there rises
+    outward (along the rim point's direction) more steeply than the limit and is higher than the body's
+    ground clearance above the body plane (height ``zc`` at the centre, gradient (gxc, gyc), see
+    :func:`body_plane`) — where the bumper's lower edge meets it. A drop seen from above is steep too,
+    but lies below the plane. Only ground rising outward is a face the rim runs into: steep ground
+    falling away outward that lies above the plane is ground the body stands over where the terrain
+    bends up under it (the foot of a slope behind a robot that has driven onto it), and steep ground
+    running obliquely past the rim rises less than the limit in the rim's direction — a support and a
+    flank the rim slides along, not walls. Both blocked every move of robots that then froze
+    (cybersim-terrain-thesis seeds 3 and 33)."""
     b = C_SIZE
     ux, uy = _RIM_C[k], _RIM_S[k]
     h, gx, gy = sample(cfg, px + reach * ux, py + reach * uy)
-    t = cfg[b + T_TAN]
-    # only ground rising outward is a face the rim runs into; steep ground falling away outward that
-    # lies above the plane is ground the body stands over where the terrain bends up under it (the
-    # foot of a slope behind a robot that has driven onto it): a support, not a wall (it blocked every
-    # move of a robot on a slope steeper than the limit, which then froze)
-    return (gx * gx + gy * gy > t * t and gx * ux + gy * uy > 0.0
-            and h - zc - reach * (gxc * ux + gyc * uy) > cfg[b + T_CLEAR])
+    return gx * ux + gy * uy > cfg[b + T_TAN] and h - zc - reach * (gxc * ux + gyc * uy) > cfg[b + T_CLEAR]
 
 
 @njit(cache=True)
@@ -442,12 +450,22 @@ def body_plane(cfg: np.ndarray, px: float, py: float, c: float, s: float) -> tup
 @njit(cache=True)
 def rim_contacts(cfg: np.ndarray, px: float, py: float, c: float, s: float, reach: float) -> tuple[
         int, float, float]:
-    """Rim points at ``reach`` from (px, py), heading (c, s), touching a wall (:func:`_rim_hit`): their
-    number and the sum of their directions."""
+    """Rim points at ``reach`` from (px, py), heading (c, s), touching a wall (:func:`_rim_hit`) with the
+    body plane of that pose: their number and the sum of their directions."""
     if not near_steep(cfg, px, py, reach):
         return 0, 0.0, 0.0
     zc, gxc, gyc = body_plane(cfg, px, py, c, s)
+    return _rim_touch(cfg, px, py, reach, zc, gxc, gyc)
+
+
+@njit(cache=True)
+def _rim_touch(cfg: np.ndarray, px: float, py: float, reach: float, zc: float, gxc: float,
+               gyc: float) -> tuple[int, float, float]:
+    """Rim points at ``reach`` from (px, py) touching a wall with the body plane of height ``zc`` at
+    (px, py) and gradient (gxc, gyc): their number and the sum of their directions."""
     count, sx, sy = 0, 0.0, 0.0
+    if not near_steep(cfg, px, py, reach):
+        return count, sx, sy
     for k in range(RIM_POINTS):
         if _rim_hit(cfg, px, py, reach, k, zc, gxc, gyc):
             count += 1
@@ -461,16 +479,24 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
                     contact: bool, approach: float, nx: float, ny: float) -> tuple[bool, float, float, float,
                                                                                   float, float]:
     """Stop a sub-step's move (x0, y0) → (x1, y1), heading (c, s) (already resolved against the
-    segments) at walls, sliding along them; the same tuple as :func:`sim.contacts.resolve_xy`."""
+    segments) at walls, sliding along them; the same tuple as :func:`sim.contacts.resolve_xy`.
+
+    The rim is tested with the body plane the robot stands in at the start of the move, carried along
+    with it: what blocks is ground rising above the body clearance relative to its current support.
+    (With the plane of each tested position, a caster re-landing a millimetre on — the plane tilting
+    by 2° — made ground the rim had been clear of a wall, and froze the robot: cybersim-terrain-thesis
+    seed 27.)"""
     if over_drop(cfg, x1, y1):  # the centre of mass goes over a drop: nothing holds the body (it falls)
         return contact, approach, nx, ny, x1, y1
     if not near_steep(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP):
         return contact, approach, nx, ny, x1, y1
-    count, sx, sy = rim_contacts(cfg, x1, y1, c, s, BODY_RADIUS)
-    if count == 0:
-        near = rim_contacts(cfg, x1, y1, c, s, BODY_RADIUS + CONTACT_SLOP)[0]
-        return contact or near > 0, approach, nx, ny, x1, y1
+    z0, gx0, gy0 = body_plane(cfg, x0, y0, c, s)
     mx, my = x1 - x0, y1 - y0
+    dz1 = gx0 * mx + gy0 * my  # the plane's height at the end of the move, relative to its start
+    count, sx, sy = _rim_touch(cfg, x1, y1, BODY_RADIUS, z0 + dz1, gx0, gy0)
+    if count == 0:
+        near = _rim_touch(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP, z0 + dz1, gx0, gy0)[0]
+        return contact or near > 0, approach, nx, ny, x1, y1
     norm = math.sqrt(sx * sx + sy * sy)
     if norm < 1e-9:  # contacts all round: push back against the motion
         mnorm = math.sqrt(mx * mx + my * my)
@@ -486,7 +512,7 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     lo, hi = 0.0, 1.0
     for _ in range(8):
         mid = 0.5 * (lo + hi)
-        if rim_contacts(cfg, x0 + mid * mx, y0 + mid * my, c, s, BODY_RADIUS)[0] > 0:
+        if _rim_touch(cfg, x0 + mid * mx, y0 + mid * my, BODY_RADIUS, z0 + mid * dz1, gx0, gy0)[0] > 0:
             hi = mid
         else:
             lo = mid
@@ -495,7 +521,14 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     rx, ry = (1.0 - lo) * mx, (1.0 - lo) * my
     rn = rx * tnx + ry * tny
     qx, qy = px + rx - rn * tnx, py + ry - rn * tny
-    if rim_contacts(cfg, qx, qy, c, s, BODY_RADIUS)[0] == 0:
+    # from a free position the slide must stay free; a body already touching at the start (lo = 0: it
+    # got there on ground that bends under it, or turning) slides along the contact, its motion into it
+    # removed. Requiring it to come free at once froze robots backing along rising ground beside them
+    # (cybersim-terrain-thesis seeds 19, 22)
+    zp = z0 + gx0 * (px - x0) + gy0 * (py - y0)
+    zq = z0 + gx0 * (qx - x0) + gy0 * (qy - y0)
+    if lo == 0.0 and _rim_touch(cfg, px, py, BODY_RADIUS, zp, gx0, gy0)[0] > 0 or \
+            _rim_touch(cfg, qx, qy, BODY_RADIUS, zq, gx0, gy0)[0] == 0:
         px, py = qx, qy
     if -along > approach:
         approach, nx, ny = -along, tnx, tny

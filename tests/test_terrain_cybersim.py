@@ -95,24 +95,24 @@ def test_the_thesis_controller_drives_up_the_ramp(ramps_and_hills: tuple[World, 
 
 
 def unexplained_still_runs(world: World, trace: Any, seconds: float) -> list[tuple[float, float, str]]:
-    """Runs of at least ``seconds`` in which the wheels command a translation, the pose does not
-    change, and nothing explains it: no front bumper pressed while driving forward (a wall the robot
-    faces), grip of the drive wheels in the commanded direction (sim.terrain.grip: the traction limit)
-    and not both drive wheels over a drop."""
+    """Runs of at least ``seconds`` in which the wheels command motion, the pose (x, y) does not change,
+    and nothing explains it: no front bumper pressed while driving forward (a wall the robot faces),
+    and not both drive wheels held — over a drop, or spinning on ground steeper than the traction limit
+    in their direction of travel (sim.terrain.wheel_grip)."""
     from sim.engine import Simulator
-    from sim.terrain import grip
+    from sim.terrain import wheel_grip
 
     cfg = Simulator(world, seeds=[0]).cfg
     pose, rec = trace.pose, trace.inputs
-    ds = trace.left.astype(float) + trace.right.astype(float)
+    left, right = trace.left.astype(float), trace.right.astype(float)
     step = np.r_[np.inf, np.hypot(np.diff(pose[:, 0]), np.diff(pose[:, 1]))]
     runs, start = [], None
     for k in range(len(trace)):
-        x, y, h = pose[k, 0], pose[k, 1], pose[k, 3]
-        held = ((ds[k] > 0 and (rec["bumpLeft"][k] or rec["bumpRight"][k]))
-                or (rec["wheeldropLeft"][k] and rec["wheeldropRight"][k])
-                or (ds[k] != 0 and not grip(cfg, x, y, math.cos(h), math.sin(h), ds[k])))
-        frozen = ds[k] != 0 and step[k] < 1e-9 and not held
+        sl, sr = wheel_grip(cfg, pose[k, 0], pose[k, 1], pose[k, 3], left[k], right[k])
+        held_l = left[k] == 0 or sl == 0 or rec["wheeldropLeft"][k]
+        held_r = right[k] == 0 or sr == 0 or rec["wheeldropRight"][k]
+        faces_wall = left[k] + right[k] > 0 and (rec["bumpLeft"][k] or rec["bumpRight"][k])
+        frozen = (left[k] != 0 or right[k] != 0) and step[k] < 1e-9 and not (faces_wall or held_l and held_r)
         if frozen and start is None:
             start = k
         elif not frozen and start is not None:
@@ -129,7 +129,8 @@ def test_no_freeze_on_ground_steeper_than_the_limit(ramps_and_hills: tuple[World
     # the robot up a 21.9° mound side (the rim test let ground steeper than the limit be climbed where it
     # steepens gradually) until it bumped a 39° face; then in Bump Backup the pose did not change for
     # 600 s with the wheels turning backwards — the slope behind it counted as a wall — and the referee
-    # said `stuck` at 818 s. Now traction stops the climb at the limit and backing off is free.
+    # said `stuck` at 818 s. Now traction stops the climb at the limit and backing off is free. (Seeds
+    # 19, 22, 27 and 33 froze the same way for the other reasons sim.terrain.resolve_terrain names.)
     from sim.controllers import create_controller
     from sim.faults import FaultProfile
     from sim.mission import start_jitter
