@@ -537,15 +537,22 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
 
 @njit(cache=True)
 def bumps(cfg: np.ndarray, px: float, py: float, c: float, s: float, both_cone: float) -> tuple[bool, bool]:
-    """Bumpers pressed by steep rising ground touching the front half of the body."""
+    """Bumpers pressed by steep rising ground touching the front half of the body: within
+    ``CONTACT_SLOP`` of the rim, or touching it if the body moved that much forward — the test
+    :func:`resolve_terrain` blocks a forward move with, so that a robot held by the ground ahead feels it
+    (the rim points of the two tests sample different cells, and a wall classed by its cell's gradient
+    blocked a robot whose bumpers stayed open: cybersim-terrain-thesis seed 18 drove at it for 70 s)."""
     left, right = False, False
     reach = BODY_RADIUS + CONTACT_SLOP
     if not near_steep(cfg, px, py, reach):
         return left, right
     zc, gxc, gyc = body_plane(cfg, px, py, c, s)
+    qx, qy = px + CONTACT_SLOP * c, py + CONTACT_SLOP * s
+    zq = zc + CONTACT_SLOP * (gxc * c + gyc * s)
     for k in range(RIM_POINTS):
         ux, uy = _RIM_C[k], _RIM_S[k]
-        if _rim_hit(cfg, px, py, reach, k, zc, gxc, gyc):
+        if (_rim_hit(cfg, px, py, reach, k, zc, gxc, gyc)
+                or _rim_hit(cfg, qx, qy, BODY_RADIUS, k, zq, gxc, gyc)):
             beta = math.atan2(-s * ux + c * uy, c * ux + s * uy)
             if abs(beta) <= both_cone:
                 left, right = True, True
