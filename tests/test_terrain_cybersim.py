@@ -136,15 +136,21 @@ def test_no_freeze_on_ground_steeper_than_the_limit(ramps_and_hills: tuple[World
     from sim.mission import start_jitter
 
     world = ramps_and_hills[0]
-    pose = start_jitter(world, seed=3, position_sd=0.05, heading_sd=math.radians(10.0))
-    result = mission.run_missions(world, create_controller("c", n=1), seeds=[3], start_poses=[pose],
-                                  faults=FaultProfile.named("thesis"), max_time=400.0, record=True)[0]
-    assert result.trace is not None
-    assert unexplained_still_runs(world, result.trace, 20.0) == []
-    # it met the mound: the backup after the bump moved the robot
-    states = result.trace.states()
-    assert "Bump Backup" in states
-    assert result.trace.pose[:, 2].max() < 0.1
+    seeds = [3, 19, 22, 27, 33]  # the last four froze between 256 s and 771 s with traction alone
+    poses = [start_jitter(world, seed=s, position_sd=0.05, heading_sd=math.radians(10.0)) for s in seeds]
+    results = mission.run_missions(world, create_controller("c", n=len(seeds)), seeds=seeds,
+                                   start_poses=poses, faults=FaultProfile.named("thesis"), max_time=800.0,
+                                   record=True)
+    for seed, result in zip(seeds, results, strict=True):
+        assert result.trace is not None
+        assert unexplained_still_runs(world, result.trace, 20.0) == [], seed
+    # seed 3 met the mound at 220 s: it bumped, and the backup moved it off again
+    trace = results[0].trace
+    assert trace is not None
+    bumped = int(np.argmax(np.array(trace.states()) == "Bump Backup"))
+    assert 200.0 < trace.time[bumped] < 240.0
+    assert np.hypot(*(trace.pose[bumped + 100, :2] - trace.pose[bumped, :2])) > 0.01
+    assert trace.pose[:, 2].max() < 0.1
 
 
 def test_skipping_blocks_changes_no_result(ramps_and_hills: tuple[World, list[str]],
