@@ -15,12 +15,14 @@ What the robot meets on it (the kernels below, called from hooks in :mod:`sim.en
 * **Traction** — a drive wheel cannot drive up ground rising more steeply than :data:`MAX_SLOPE_DEG`
   along its path (:func:`wheel_grip`): it spins in place and the robot pivots about it (both: it does
   not advance); down or across such ground it drives freely. The wall test alone let a robot
-  climb any slope that steepens gradually enough for the bumper to clear each bend (thesis controller
-  seeds 3 and 5 of ``cybersim-terrain-thesis`` drove onto 21–24° mound sides, improved onto 38°).
-  It does not slide: braked rubber wheels hold it up to the drop limit (see :data:`DROP_SLOPE_DEG`).
-* **Walls** — ground steeper than :data:`MAX_SLOPE_DEG` that rises outward above the body's ground
-  clearance (``SimConfig.body_clearance``) at its rim (radius 0.165 m) blocks the body (the motion is
-  cut back to the contact and slides along it), fires the bumper
+  climb any slope that steepens gradually enough for the bumper to clear each bend (seed 3 of
+  ``cybersim-terrain-thesis`` drove onto a 21.9° mound side, of ``-improved`` onto a 38° one, and
+  both froze there). It does not slide: braked rubber wheels hold it up to the drop limit (see
+  :data:`DROP_SLOPE_DEG`).
+* **Walls** — ground rising outward more steeply than :data:`MAX_SLOPE_DEG` above the body's ground
+  clearance (``SimConfig.body_clearance``) at its rim (radius 0.165 m), relative to the plane the body
+  stands in at the start of a move (:func:`resolve_terrain`), blocks the body (the motion is cut back
+  to the contact and slides along it), fires the bumper
   on that side and counts as a collision (accelerometer deceleration, :mod:`sim.contacts`). Vertical
   faces of the mesh become such slopes across one cell, so every step higher than ``cell·tan(limit)``
   is a wall from below.
@@ -37,7 +39,10 @@ caster climbs it. Overhangs (a solid above the floor with open space under it): 
 only the top surface, so the space below an overhang is solid — the robot cannot drive under it.
 
 The terrain reaches the kernels appended to the settings vector (``cfg[C_SIZE:]``, layout ``T_*``), so
-no kernel signature changes and worlds without terrain (an empty block) run exactly as before.
+no kernel signature changes and worlds without terrain (an empty block) run exactly as before. After
+the heights come two coarse grids of :data:`RAY_BLOCK`-cell blocks — highest node, may-be-steep flag —
+that let the IR ray and the rim and bumper tests skip work without changing any result
+(:data:`BLOCK_SKIP`).
 """
 
 from __future__ import annotations
