@@ -81,6 +81,7 @@ from sim.terrain import (
     sample,
     terrain_frame,
     travel_factor,
+    wheel_grip,
 )
 from sim.world.model import StartPose, World
 
@@ -245,6 +246,8 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                     sl = 0.0
                 if not ground_r:
                     sr = 0.0
+                if terrain and surf == 0:  # mesh terrain: nor up ground past the traction limit
+                    sl, sr = wheel_grip(cfg, st[S_U], st[S_V], st[S_H], sl, sr)
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi

@@ -12,8 +12,16 @@ What the robot meets on it (the kernels below, called from hooks in :mod:`sim.en
   on the terrain; a contact whose ground lies more than ``wheel_drop_depth`` below the tangent plane at
   the centre hangs (its wheel-drop switch fires) and does not tilt the body. z and tilt follow, so the
   accelerometer reads gravity projected on the body frame: on a plane tilted θ, ax² + ay² = sin²θ.
-* **Walls** — ground steeper than :data:`MAX_SLOPE_DEG` that rises above the body's ground clearance
-  (``SimConfig.body_clearance``) at its rim (radius 0.165 m) blocks the body (the motion is cut back
+* **Traction** — a drive wheel cannot drive up ground rising more steeply than :data:`MAX_SLOPE_DEG`
+  along its path (:func:`wheel_grip`): it spins in place and the robot pivots about it (both: it does
+  not advance); down or across such ground it drives freely. The wall test alone let a robot
+  climb any slope that steepens gradually enough for the bumper to clear each bend (seed 3 of
+  ``cybersim-terrain-thesis`` drove onto a 21.9° mound side, of ``-improved`` onto a 38° one, and
+  both froze there). It does not slide: braked rubber wheels hold it up to the drop limit (see
+  :data:`DROP_SLOPE_DEG`).
+* **Walls** — ground rising outward more steeply than :data:`MAX_SLOPE_DEG` above the body's ground
+  clearance (``SimConfig.body_clearance``) at its rim (radius 0.165 m), relative to the plane the body
+  stands in at the start of a move (:func:`resolve_terrain`), blocks the body (the motion is cut back
   to the contact and slides along it), fires the bumper
   on that side and counts as a collision (accelerometer deceleration, :mod:`sim.contacts`). Vertical
   faces of the mesh become such slopes across one cell, so every step higher than ``cell·tan(limit)``
@@ -31,7 +39,10 @@ caster climbs it. Overhangs (a solid above the floor with open space under it): 
 only the top surface, so the space below an overhang is solid — the robot cannot drive under it.
 
 The terrain reaches the kernels appended to the settings vector (``cfg[C_SIZE:]``, layout ``T_*``), so
-no kernel signature changes and worlds without terrain (an empty block) run exactly as before.
+no kernel signature changes and worlds without terrain (an empty block) run exactly as before. After
+the heights come two coarse grids of :data:`RAY_BLOCK`-cell blocks — highest node, may-be-steep flag —
+that let the IR ray and the rim and bumper tests skip work without changing any result
+(:data:`BLOCK_SKIP`).
 """
 
 from __future__ import annotations
@@ -51,7 +62,9 @@ from sim.robot import BODY_RADIUS
 MAX_SLOPE_DEG = 20.0
 #: ground steeper than this under the centre of mass is the face of a drop (a fall), degrees: far
 #: steeper than anything drivable, and what a vertical step of more than one cell's width (2 cm)
-#: becomes in the height field
+#: becomes in the height field. Below it the robot does not slide: that takes a static friction
+#: coefficient μ ≥ tan 45° = 1 for the braked drive wheels, the top of dry rubber's usual 0.5–1.0
+#: (not known for CyberSim's ODE material); with μ = 0.5 it would slide on ground above 26.6°
 DROP_SLOPE_DEG = 45.0
 #: default grid spacing of imported terrain, m (well below the 8 cm between the front cliff sensors)
 CELL = 0.02
@@ -66,8 +79,14 @@ RIM_POINTS = 24
 CONTACT_SLOP = 0.001
 
 # terrain block of the settings vector, offsets from C_SIZE
-T_X0, T_Y0, T_CELL, T_NX, T_NY, T_TAN, T_SENSOR, T_HILL, T_CLEAR, T_DROP = range(10)
-T_HEAD = 10
+T_X0, T_Y0, T_CELL, T_NX, T_NY, T_TAN, T_SENSOR, T_HILL, T_CLEAR, T_DROP, T_BNX, T_BNY = range(12)
+T_HEAD = 12
+#: cells per side of a block of the coarse maximum grid the IR ray skips over (after the heights)
+RAY_BLOCK = 16
+#: the kernels skip blocks (the ray those it passes above, the rim and bumper tests those without
+#: ground steeper than the limit); False fills the block grids so nothing is skipped — the same results
+#: bit for bit, slower (tests/test_terrain_cybersim.py compares the two)
+BLOCK_SKIP = True
 
 _RIM_C = np.cos(np.arange(RIM_POINTS) * (2.0 * math.pi / RIM_POINTS))
 _RIM_S = np.sin(np.arange(RIM_POINTS) * (2.0 * math.pi / RIM_POINTS))
@@ -118,7 +137,45 @@ class Terrain:
         head[T_HILL] = math.sin(math.radians(HILL_TILT_DEG)) ** 2
         head[T_CLEAR] = body_clearance
         head[T_DROP] = math.tan(math.radians(DROP_SLOPE_DEG))
-        return np.concatenate([head, self.heights.ravel()])
+        blocks, steep = self.block_max(), self.block_steep()
+        head[T_BNY], head[T_BNX] = blocks.shape
+        if not BLOCK_SKIP:  # no block is passed above, every block may be steep: nothing is skipped
+            blocks, steep = np.full_like(blocks, np.inf), np.ones_like(steep)
+        return np.concatenate([head, self.heights.ravel(), blocks.ravel(), steep.ravel()])
+
+    def block_steep(self) -> np.ndarray:
+        """1.0 for each :data:`RAY_BLOCK`-cell block with a cell whose bilinear gradient may exceed the
+        slope limit (an edge gradient above tan(limit)/√2: each gradient component inside a cell lies
+        between those of two opposite edges, so its length is at most √2 times the steepest edge's),
+        else 0.0: walls, drops and bumpers are only looked for near such blocks. The gradients are the
+        kernels' own differences (no round trip through degrees), the bound lowered by 1e-9 for their
+        rounding."""
+        ny, nx = self.heights.shape
+        h = self.heights
+        limit = math.tan(math.radians(self.max_slope_deg)) / math.sqrt(2.0) * (1.0 - 1e-9)
+        gx = np.abs(np.diff(h, axis=1)) / self.cell
+        gy = np.abs(np.diff(h, axis=0)) / self.cell
+        g = np.maximum(np.maximum(gx[:-1], gx[1:]), np.maximum(gy[:, :-1], gy[:, 1:])) > limit
+        bny, bnx = -(-(ny - 1) // RAY_BLOCK), -(-(nx - 1) // RAY_BLOCK)
+        out = np.zeros((bny, bnx))
+        for j in range(bny):
+            for i in range(bnx):
+                cells = g[j * RAY_BLOCK:(j + 1) * RAY_BLOCK, i * RAY_BLOCK:(i + 1) * RAY_BLOCK]
+                out[j, i] = float(cells.any())
+        return out
+
+    def block_max(self) -> np.ndarray:
+        """Highest node of each :data:`RAY_BLOCK` × :data:`RAY_BLOCK`-cell block (its border nodes
+        included), shape ``(ceil((ny − 1) / B), ceil((nx − 1) / B))``: the ray skips blocks it passes
+        above."""
+        ny, nx = self.heights.shape
+        bny, bnx = -(-(ny - 1) // RAY_BLOCK), -(-(nx - 1) // RAY_BLOCK)
+        out = np.empty((bny, bnx))
+        for j in range(bny):
+            for i in range(bnx):
+                out[j, i] = self.heights[j * RAY_BLOCK:(j + 1) * RAY_BLOCK + 1,
+                                         i * RAY_BLOCK:(i + 1) * RAY_BLOCK + 1].max()
+        return out
 
 
 def check_heights(heights: object, *, origin: tuple[float, float], cell: float, max_slope_deg: float,
@@ -319,6 +376,27 @@ def travel_factor(cfg: np.ndarray, x: float, y: float, c: float, s: float) -> fl
 
 
 @njit(cache=True)
+def wheel_grip(cfg: np.ndarray, x: float, y: float, h: float, sl: float, sr: float) -> tuple[float, float]:
+    """The travels ``sl``, ``sr`` (m) of the left and right drive wheels of a robot at centre (x, y),
+    heading ``h``, that their ground lets them drive: a wheel whose ground rises along its direction of
+    travel more steeply than the traction limit (:data:`MAX_SLOPE_DEG`) spins in place (travel 0), as a
+    wheel over a drop does (sim.engine), and the robot pivots about it; down or across such ground it
+    drives freely."""
+    c, s = math.cos(h), math.sin(h)
+    lx, ly = -s * _WHEEL_HALF, c * _WHEEL_HALF
+    t = cfg[C_SIZE + T_TAN]
+    _hl, gxl, gyl = sample(cfg, x + lx, y + ly)
+    rise = gxl * c + gyl * s  # grade of the ground under the wheel along the heading
+    if (rise if sl >= 0.0 else -rise) > t:
+        sl = 0.0
+    _hr, gxr, gyr = sample(cfg, x - lx, y - ly)
+    rise = gxr * c + gyr * s
+    if (rise if sr >= 0.0 else -rise) > t:
+        sr = 0.0
+    return sl, sr
+
+
+@njit(cache=True)
 def over_drop(cfg: np.ndarray, x: float, y: float) -> bool:
     """Ground at (x, y) steeper than :data:`DROP_SLOPE_DEG`: the face of a drop (the centre of mass
     there falls)."""
@@ -330,15 +408,40 @@ def over_drop(cfg: np.ndarray, x: float, y: float) -> bool:
 @njit(cache=True)
 def _rim_hit(cfg: np.ndarray, px: float, py: float, reach: float, k: int, zc: float, gxc: float,
              gyc: float) -> bool:
-    """Rim point ``k`` at ``reach`` from the centre (px, py) touches a wall: the ground there is steeper
-    than the limit and higher than the body's ground clearance above the body plane (height ``zc`` at
-    the centre, gradient (gxc, gyc), see :func:`body_plane`) — where the bumper's lower edge meets it.
-    A drop seen from above is steep too, but lies below the plane."""
+    """Rim point ``k`` at ``reach`` from the centre (px, py) touches a wall: the ground there rises
+    outward (along the rim point's direction) more steeply than the limit and is higher than the body's
+    ground clearance above the body plane (height ``zc`` at the centre, gradient (gxc, gyc), see
+    :func:`body_plane`) — where the bumper's lower edge meets it. A drop seen from above is steep too,
+    but lies below the plane. Only ground rising outward is a face the rim runs into: steep ground
+    falling away outward that lies above the plane is ground the body stands over where the terrain
+    bends up under it (the foot of a slope behind a robot that has driven onto it), and steep ground
+    running obliquely past the rim rises less than the limit in the rim's direction — a support and a
+    flank the rim slides along, not walls. Both blocked every move of robots that then froze
+    (cybersim-terrain-thesis seeds 3 and 33)."""
     b = C_SIZE
     ux, uy = _RIM_C[k], _RIM_S[k]
     h, gx, gy = sample(cfg, px + reach * ux, py + reach * uy)
-    t = cfg[b + T_TAN]
-    return gx * gx + gy * gy > t * t and h - zc - reach * (gxc * ux + gyc * uy) > cfg[b + T_CLEAR]
+    return gx * ux + gy * uy > cfg[b + T_TAN] and h - zc - reach * (gxc * ux + gyc * uy) > cfg[b + T_CLEAR]
+
+
+@njit(cache=True)
+def near_steep(cfg: np.ndarray, px: float, py: float, reach: float) -> bool:
+    """Some cell within ``reach`` of (px, py) (its bounding square) may be steeper than the limit
+    (:meth:`Terrain.block_steep`); False means no wall, drop or bumper contact there."""
+    b = C_SIZE
+    cell = cfg[b + T_CELL]
+    nx, ny = int(cfg[b + T_NX]), int(cfg[b + T_NY])
+    bnx, bny = int(cfg[b + T_BNX]), int(cfg[b + T_BNY])
+    base = b + T_HEAD + nx * ny + bnx * bny
+    i0 = min(max(int((px - reach - cfg[b + T_X0]) / cell) - 1, 0), nx - 2) // RAY_BLOCK
+    i1 = min(max(int((px + reach - cfg[b + T_X0]) / cell) + 1, 0), nx - 2) // RAY_BLOCK
+    j0 = min(max(int((py - reach - cfg[b + T_Y0]) / cell) - 1, 0), ny - 2) // RAY_BLOCK
+    j1 = min(max(int((py + reach - cfg[b + T_Y0]) / cell) + 1, 0), ny - 2) // RAY_BLOCK
+    for j in range(j0, j1 + 1):
+        for i in range(i0, i1 + 1):
+            if cfg[base + j * bnx + i] > 0.0:
+                return True
+    return False
 
 
 @njit(cache=True)
@@ -352,10 +455,22 @@ def body_plane(cfg: np.ndarray, px: float, py: float, c: float, s: float) -> tup
 @njit(cache=True)
 def rim_contacts(cfg: np.ndarray, px: float, py: float, c: float, s: float, reach: float) -> tuple[
         int, float, float]:
-    """Rim points at ``reach`` from (px, py), heading (c, s), touching a wall (:func:`_rim_hit`): their
-    number and the sum of their directions."""
+    """Rim points at ``reach`` from (px, py), heading (c, s), touching a wall (:func:`_rim_hit`) with the
+    body plane of that pose: their number and the sum of their directions."""
+    if not near_steep(cfg, px, py, reach):
+        return 0, 0.0, 0.0
     zc, gxc, gyc = body_plane(cfg, px, py, c, s)
+    return _rim_touch(cfg, px, py, reach, zc, gxc, gyc)
+
+
+@njit(cache=True)
+def _rim_touch(cfg: np.ndarray, px: float, py: float, reach: float, zc: float, gxc: float,
+               gyc: float) -> tuple[int, float, float]:
+    """Rim points at ``reach`` from (px, py) touching a wall with the body plane of height ``zc`` at
+    (px, py) and gradient (gxc, gyc): their number and the sum of their directions."""
     count, sx, sy = 0, 0.0, 0.0
+    if not near_steep(cfg, px, py, reach):
+        return count, sx, sy
     for k in range(RIM_POINTS):
         if _rim_hit(cfg, px, py, reach, k, zc, gxc, gyc):
             count += 1
@@ -369,14 +484,24 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
                     contact: bool, approach: float, nx: float, ny: float) -> tuple[bool, float, float, float,
                                                                                   float, float]:
     """Stop a sub-step's move (x0, y0) → (x1, y1), heading (c, s) (already resolved against the
-    segments) at walls, sliding along them; the same tuple as :func:`sim.contacts.resolve_xy`."""
+    segments) at walls, sliding along them; the same tuple as :func:`sim.contacts.resolve_xy`.
+
+    The rim is tested with the body plane the robot stands in at the start of the move, carried along
+    with it: what blocks is ground rising above the body clearance relative to its current support.
+    (With the plane of each tested position, a caster re-landing a millimetre on — the plane tilting
+    by 2° — made ground the rim had been clear of a wall, and froze the robot: cybersim-terrain-thesis
+    seed 27.)"""
     if over_drop(cfg, x1, y1):  # the centre of mass goes over a drop: nothing holds the body (it falls)
         return contact, approach, nx, ny, x1, y1
-    count, sx, sy = rim_contacts(cfg, x1, y1, c, s, BODY_RADIUS)
-    if count == 0:
-        near = rim_contacts(cfg, x1, y1, c, s, BODY_RADIUS + CONTACT_SLOP)[0]
-        return contact or near > 0, approach, nx, ny, x1, y1
+    if not near_steep(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP):
+        return contact, approach, nx, ny, x1, y1
+    z0, gx0, gy0 = body_plane(cfg, x0, y0, c, s)
     mx, my = x1 - x0, y1 - y0
+    dz1 = gx0 * mx + gy0 * my  # the plane's height at the end of the move, relative to its start
+    count, sx, sy = _rim_touch(cfg, x1, y1, BODY_RADIUS, z0 + dz1, gx0, gy0)
+    if count == 0:
+        near = _rim_touch(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP, z0 + dz1, gx0, gy0)[0]
+        return contact or near > 0, approach, nx, ny, x1, y1
     norm = math.sqrt(sx * sx + sy * sy)
     if norm < 1e-9:  # contacts all round: push back against the motion
         mnorm = math.sqrt(mx * mx + my * my)
@@ -392,7 +517,7 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     lo, hi = 0.0, 1.0
     for _ in range(8):
         mid = 0.5 * (lo + hi)
-        if rim_contacts(cfg, x0 + mid * mx, y0 + mid * my, c, s, BODY_RADIUS)[0] > 0:
+        if _rim_touch(cfg, x0 + mid * mx, y0 + mid * my, BODY_RADIUS, z0 + mid * dz1, gx0, gy0)[0] > 0:
             hi = mid
         else:
             lo = mid
@@ -401,7 +526,14 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     rx, ry = (1.0 - lo) * mx, (1.0 - lo) * my
     rn = rx * tnx + ry * tny
     qx, qy = px + rx - rn * tnx, py + ry - rn * tny
-    if rim_contacts(cfg, qx, qy, c, s, BODY_RADIUS)[0] == 0:
+    # from a free position the slide must stay free; a body already touching at the start (lo = 0: it
+    # got there on ground that bends under it, or turning) slides along the contact, its motion into it
+    # removed. Requiring it to come free at once froze robots backing along rising ground beside them
+    # (cybersim-terrain-thesis seeds 19, 22)
+    zp = z0 + gx0 * (px - x0) + gy0 * (py - y0)
+    zq = z0 + gx0 * (qx - x0) + gy0 * (qy - y0)
+    if lo == 0.0 and _rim_touch(cfg, px, py, BODY_RADIUS, zp, gx0, gy0)[0] > 0 or \
+            _rim_touch(cfg, qx, qy, BODY_RADIUS, zq, gx0, gy0)[0] == 0:
         px, py = qx, qy
     if -along > approach:
         approach, nx, ny = -along, tnx, tny
@@ -410,13 +542,22 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
 
 @njit(cache=True)
 def bumps(cfg: np.ndarray, px: float, py: float, c: float, s: float, both_cone: float) -> tuple[bool, bool]:
-    """Bumpers pressed by steep rising ground touching the front half of the body."""
+    """Bumpers pressed by steep rising ground touching the front half of the body: within
+    ``CONTACT_SLOP`` of the rim, or touching it if the body moved that much forward — the test
+    :func:`resolve_terrain` blocks a forward move with, so that a robot held by the ground ahead feels it
+    (the rim points of the two tests sample different cells, and a wall classed by its cell's gradient
+    blocked a robot whose bumpers stayed open: cybersim-terrain-thesis seed 18 drove at it for 70 s)."""
     left, right = False, False
     reach = BODY_RADIUS + CONTACT_SLOP
+    if not near_steep(cfg, px, py, reach):
+        return left, right
     zc, gxc, gyc = body_plane(cfg, px, py, c, s)
+    qx, qy = px + CONTACT_SLOP * c, py + CONTACT_SLOP * s
+    zq = zc + CONTACT_SLOP * (gxc * c + gyc * s)
     for k in range(RIM_POINTS):
         ux, uy = _RIM_C[k], _RIM_S[k]
-        if _rim_hit(cfg, px, py, reach, k, zc, gxc, gyc):
+        if (_rim_hit(cfg, px, py, reach, k, zc, gxc, gyc)
+                or _rim_hit(cfg, qx, qy, BODY_RADIUS, k, zq, gxc, gyc)):
             beta = math.atan2(-s * ux + c * uy, c * ux + s * uy)
             if abs(beta) <= both_cone:
                 left, right = True, True
@@ -441,17 +582,46 @@ def ray(cfg: np.ndarray, pose: np.ndarray, max_range: float) -> float:
     dx = (pose[1, 0] - pose[2, 0]) * r
     dy = (pose[1, 1] - pose[2, 1]) * r
     dz = (pose[1, 2] - pose[2, 2]) * r
+    nx, ny = int(cfg[b + T_NX]), int(cfg[b + T_NY])
+    bnx = int(cfg[b + T_BNX])
+    blocks = b + T_HEAD + nx * ny
     step = cfg[b + T_CELL]  # one cell per step; the crossing is interpolated linearly below
     prev = oz - sample(cfg, ox, oy)[0]
     t = 0.0
+    t_prev, skipped = 0.0, False
     while t < max_range:
+        t_prev = t
         t += step
-        gap = oz + t * dz - sample(cfg, ox + t * dx, oy + t * dy)[0]
+        px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
+        # a sample above the highest node of its cell's block (a bilinear value can round an ulp above
+        # its nodes: 1e-9 m margin) has a positive gap: it is not taken. The samples stay where the
+        # march without skips puts them, so the result is the same bit for bit
+        bi, bj = _block_of(cfg, px, py)
+        if bi >= 0 and pz > cfg[blocks + bj * bnx + bi] + 1e-9:
+            skipped = True
+            continue
+        gap = pz - sample(cfg, px, py)[0]
         if gap <= 0.0:
+            if skipped:  # the previous sample's gap, as the march without skips computed it
+                prev = oz + t_prev * dz - sample(cfg, ox + t_prev * dx, oy + t_prev * dy)[0]
             hit = t - step * gap / (gap - prev) if prev > 0.0 else t
             return hit if hit <= max_range else math.inf
-        prev = gap
+        prev, skipped = gap, False
     return math.inf
+
+
+@njit(cache=True)
+def _block_of(cfg: np.ndarray, x: float, y: float) -> tuple[int, int]:
+    """The block of the cell :func:`sample` interpolates in at (x, y), or (−1, −1) off the grid (where
+    sample() clamps)."""
+    b = C_SIZE
+    cell = cfg[b + T_CELL]
+    nx, ny = int(cfg[b + T_NX]), int(cfg[b + T_NY])
+    fx = (x - cfg[b + T_X0]) / cell
+    fy = (y - cfg[b + T_Y0]) / cell
+    if not (0.0 <= fx < nx - 1.0 and 0.0 <= fy < ny - 1.0):
+        return -1, -1
+    return int(fx) // RAY_BLOCK, int(fy) // RAY_BLOCK
 
 
 @njit(cache=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -91,3 +92,95 @@ def test_the_thesis_controller_drives_up_the_ramp(ramps_and_hills: tuple[World, 
     tilt2 = rec["accelX"][on_slope] ** 2 + rec["accelY"][on_slope] ** 2
     assert np.allclose(tilt2, math.sin(math.radians(10.8)) ** 2, rtol=0.03)
     assert not rec["cliffFrontLeft"][on_slope].any()
+
+
+def unexplained_still_runs(world: World, trace: Any, seconds: float) -> list[tuple[float, float, str]]:
+    """Runs of at least ``seconds`` in which the wheels command motion, the pose (x, y) does not change,
+    and nothing explains it: no front bumper pressed while driving forward (a wall the robot faces),
+    and not both drive wheels held — over a drop, or spinning on ground steeper than the traction limit
+    in their direction of travel (sim.terrain.wheel_grip)."""
+    from sim.engine import Simulator
+    from sim.terrain import wheel_grip
+
+    cfg = Simulator(world, seeds=[0]).cfg
+    pose, rec = trace.pose, trace.inputs
+    left, right = trace.left.astype(float), trace.right.astype(float)
+    step = np.r_[np.inf, np.hypot(np.diff(pose[:, 0]), np.diff(pose[:, 1]))]
+    runs, start = [], None
+    for k in range(len(trace)):
+        sl, sr = wheel_grip(cfg, pose[k, 0], pose[k, 1], pose[k, 3], left[k], right[k])
+        held_l = left[k] == 0 or sl == 0 or rec["wheeldropLeft"][k]
+        held_r = right[k] == 0 or sr == 0 or rec["wheeldropRight"][k]
+        faces_wall = left[k] + right[k] > 0 and (rec["bumpLeft"][k] or rec["bumpRight"][k])
+        frozen = (left[k] != 0 or right[k] != 0) and step[k] < 1e-9 and not (faces_wall or held_l and held_r)
+        if frozen and start is None:
+            start = k
+        elif not frozen and start is not None:
+            if trace.time[k - 1] - trace.time[start] >= seconds:
+                runs.append((float(trace.time[start]), float(trace.time[k - 1]), trace.states()[start]))
+            start = None
+    if start is not None and trace.time[-1] - trace.time[start] >= seconds:
+        runs.append((float(trace.time[start]), float(trace.time[-1]), trace.states()[start]))
+    return runs
+
+
+def test_no_freeze_on_ground_steeper_than_the_limit(ramps_and_hills: tuple[World, list[str]]) -> None:
+    # cybersim-terrain-thesis seed 3 (C controller, thesis faults, the spec's start jitter): Drive took
+    # the robot up a 21.9° mound side (the rim test let ground steeper than the limit be climbed where it
+    # steepens gradually) until it bumped a 39° face; then in Bump Backup the pose did not change for
+    # 600 s with the wheels turning backwards — the slope behind it counted as a wall — and the referee
+    # said `stuck` at 818 s. Now traction stops the climb at the limit and backing off is free. (Seeds
+    # 19, 22, 27 and 33 froze the same way for the other reasons sim.terrain.resolve_terrain names.)
+    from sim.controllers import create_controller
+    from sim.faults import FaultProfile
+    from sim.mission import start_jitter
+
+    world = ramps_and_hills[0]
+    seeds = [3, 19, 22, 27, 33]  # the last four froze between 256 s and 771 s with traction alone
+    poses = [start_jitter(world, seed=s, position_sd=0.05, heading_sd=math.radians(10.0)) for s in seeds]
+    results = mission.run_missions(world, create_controller("c", n=len(seeds)), seeds=seeds,
+                                   start_poses=poses, faults=FaultProfile.named("thesis"), max_time=800.0,
+                                   record=True)
+    for seed, result in zip(seeds, results, strict=True):
+        assert result.trace is not None
+        assert unexplained_still_runs(world, result.trace, 20.0) == [], seed
+    # seed 3 met the mound at 220 s: it bumped, and the backup moved it off again
+    trace = results[0].trace
+    assert trace is not None
+    bumped = int(np.argmax(np.array(trace.states()) == "Bump Backup"))
+    assert 200.0 < trace.time[bumped] < 240.0
+    assert np.hypot(*(trace.pose[bumped + 100, :2] - trace.pose[bumped, :2])) > 0.01
+    assert trace.pose[:, 2].max() < 0.1
+
+
+def test_skipping_blocks_changes_no_result(ramps_and_hills: tuple[World, list[str]],
+                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    # the IR ray skips samples above their block's highest node, the rim and bumper tests skip ground
+    # far from steep cells (sim.terrain.BLOCK_SKIP): every trace array is the same bit for bit without
+    import hashlib
+
+    import sim.terrain
+    from sim.controllers import create_controller
+    from sim.mission import start_jitter
+
+    world = ramps_and_hills[0]
+    seeds = [0, 3, 9, 11]
+    poses = [start_jitter(world, seed=s, position_sd=0.05, heading_sd=math.radians(10.0)) for s in seeds]
+
+    def digests() -> list[dict[str, str]]:
+        results = mission.run_missions(world, create_controller("c", n=len(seeds)), seeds=seeds,
+                                       start_poses=poses, faults="thesis", max_time=300.0, record=True)
+        out = []
+        for r in results:
+            assert r.trace is not None
+            out.append({k: hashlib.sha256(getattr(r.trace, k).tobytes()).hexdigest()
+                        for k in ("pose", "inputs", "left", "right", "state")})
+            out[-1]["outcome"] = r.outcome
+            # the wall IR saw rising ground: samples after skipped ones took part in a hit
+            assert (r.trace.inputs["wallSignal"] > 0).any()
+        return out
+
+    assert sim.terrain.BLOCK_SKIP
+    skipped = digests()
+    monkeypatch.setattr(sim.terrain, "BLOCK_SKIP", False)
+    assert digests() == skipped
