@@ -26,7 +26,10 @@ import time
 from typing import Any
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
@@ -38,6 +41,117 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
 from sim.sensors import CLIFF_F, CLIFF_L, F_BUMPR, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.world.builtin import load_world
+
+
+@intrinsic
+def _cycles(typingctx: Any) -> Any:
+    """The CPU's time-stamp counter (``llvm.readcyclecounter``: rdtsc on x86), for splitting the time
+    of one kernel call between its parts in place."""
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.IntType(64), []),
+                                            "llvm.readcyclecounter")
+        return builder.call(fn, [])
+
+    return types.uint64(), codegen
+
+
+@njit
+def _timed_batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
+                      right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
+                      segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray,
+                      cfg: np.ndarray, worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray,
+                      noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int,
+                      pose: np.ndarray, row_step: int, ticks: int, split: np.ndarray) -> tuple[int, int, int]:
+    """generator.controller._batch_loop with the time-stamp counter read around its two parts:
+    ``split`` accumulates the counts of the C step, of :func:`sim.engine.advance` and the robot-ticks
+    the advances stepped."""
+    running = 0
+    for k in range(ticks):
+        c0 = _cycles()
+        step(cs, rec_p, mask_p, out_p, n)
+        c1 = _cycles()
+        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                          world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
+        c2 = _cycles()
+        split[0] += c1 - c0
+        split[1] += c2 - c1
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
+
+
+def end_to_end(robots: int, duration: float, generated: bool) -> None:
+    """Where the CPU time of a whole closed-loop run goes (the way benchmarks/step_speed.py's figure 1
+    runs it: ``run_missions`` with the C controller in the simulator's loop), per robot-tick of the
+    robots still running: building the simulator, the noise refills (Python), the rest of the Python
+    between kernel calls, and the loop kernel's CPU time split between the C step and ``advance`` by
+    the time-stamp counter."""
+    from pathlib import Path
+
+    from generator.controller import _kernel_entries
+    from sim.faults import NoiseSource
+    from sim.kinematics import S_ENDT
+    from sim.world.generate import generate_world
+
+    world: Any = [generate_world(seed=s) for s in range(robots)] if generated else load_world("nhc1")
+    refill_cpu = [0.0]
+    plain_refill = NoiseSource.refill
+
+    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None) -> None:
+        t = time.process_time()
+        plain_refill(self, alive)
+        refill_cpu[0] += time.process_time() - t
+
+    for warm in (True, False):
+        refill_cpu[0] = 0.0
+        NoiseSource.refill = timed_refill  # type: ignore[method-assign]
+        try:
+            t0 = time.process_time()
+            sim = Simulator(world, seeds=list(range(robots)), faults="thesis",
+                            max_time=5.0 if warm else duration)
+            controller = create_controller("c", n=robots)
+            t1 = time.process_time()
+            setup_refill = refill_cpu[0]
+            split = np.zeros(2)
+            kernel_cpu = 0.0
+            # CController.step_closed_loop and Simulator.step_many, with the kernel timed
+            controller._bind(sim.inputs, sim.active)
+            batch, _ = _kernel_entries(Path(controller.library._name))
+            args = (batch, controller.instances.ctypes.data, sim.inputs.ctypes.data, sim.active.ctypes.data,
+                    controller.outputs.ctypes.data, robots, controller._left, controller._right,
+                    controller._phase)
+            while sim.running:
+                noise = sim.noise
+                row0 = noise.take(sim.active)
+                ticks = noise.size - row0
+                k0 = time.process_time()
+                done, running, _ = _timed_batch_loop(*args, sim.state, sim.active, *sim.world_arrays(),
+                                                     sim.fault_array, noise.block, row0, sim.inputs,
+                                                     sim.presses, sim.tick, sim._pose, 1, ticks, split)
+                kernel_cpu += time.process_time() - k0
+                noise.row = row0 + done
+                sim.tick += done
+                sim.running = running
+            total = time.process_time() - t0
+        finally:
+            NoiseSource.refill = plain_refill  # type: ignore[method-assign]
+    robot_ticks = int(sim.state[:, S_ENDT].sum())
+    ns = 1e9 / robot_ticks
+    refill = refill_cpu[0] - setup_refill
+    python = total - (t1 - t0) - refill - kernel_cpu
+    c_share = split[0] / split.sum()
+    rows = [("whole run (CPU of the process)", total),
+            ("  building the simulator and controller (incl. first noise block)", t1 - t0),
+            ("  noise refills (Python loop over NoiseSource.refill)", refill),
+            ("  Python between kernel calls", python),
+            ("  loop kernel: C hc_step_batch (all robots, finished ones masked)", kernel_cpu * c_share),
+            ("  loop kernel: advance", kernel_cpu * (1 - c_share))]
+    where = "generated worlds, one each" if generated else "NHC1"
+    print(f"end to end: {robots} robots ({where}), C, thesis faults, {duration:g} s: {robot_ticks} "
+          f"robot-ticks of running robots, {robot_ticks / total / 1e6:.2f} M robot-ticks/s per core; "
+          f"ns per robot-tick:")
+    for name, cpu in rows:
+        print(f"  {name:<70} {cpu * ns:8.1f}")
 
 
 @njit
@@ -210,7 +324,7 @@ def _time_referee(states: np.ndarray, phases: np.ndarray, ramps: np.ndarray, cfg
     for _ in range(reps):
         for i in range(states.shape[0]):
             row[:] = states[i]
-            judge_phase(row, int(phases[i]), tick, cfg)
+            judge_phase(row, ramps, int(phases[i]), tick, cfg)
             judge_motion(row, ramps, False, False, tick + 1, cfg)
             acc += row[S_OUT]
     return acc
@@ -267,10 +381,12 @@ def main() -> int:
     ap.add_argument("--robots", type=int, default=256)
     ap.add_argument("--at", type=float, default=120.0, help="simulated seconds before recording")
     ap.add_argument("--reps", type=int, default=400)
+    ap.add_argument("--time", type=float, default=300.0, help="simulated seconds of the end-to-end run")
     ap.add_argument("--generated", action="store_true",
                     help="each robot in its own generated world, one multi-world batch (only the whole "
                          "step, the C step and the noise are timed)")
     args = ap.parse_args()
+    end_to_end(args.robots, args.time, args.generated)
     sim, controller, keep = record(args.robots, args.at, args.generated)
     states = np.ascontiguousarray(sim.state[keep])
     n = states.shape[0]
@@ -316,7 +432,7 @@ def main() -> int:
     t0 = time.process_time()
     blocks = max(1, reps // 20)
     for _ in range(blocks):
-        sim.noise.refill()
+        sim.noise.refill(sim.active)
     rows.append(("noise block refill (Generator draws + IR range filter)",
                  (time.process_time() - t0) / (blocks * sim.n * sim.noise.block.shape[1]) * 1e9))
     if args.generated:  # the pieces below index one world's arrays

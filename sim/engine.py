@@ -403,8 +403,8 @@ class Simulator:
         """Advance one control period with the wheel commands and phases the controller gave for the
         current inputs; returns how many robots are still running."""
         self.running = advance(self.state, self.active, left, right, phases, *self.world_arrays(),
-                               self.fault_array, self.noise.block, self.noise.take(), self.inputs,
-                               self.presses, self.tick, self._pose)
+                               self.fault_array, self.noise.block, self.noise.take(self.active),
+                               self.inputs, self.presses, self.tick, self._pose)
         self.tick += 1
         return self.running
 
@@ -419,7 +419,7 @@ class Simulator:
         robot is running or the controller reports a non-zero status (that tick is then not advanced).
         Returns the controller status (0 = fine)."""
         noise = self.noise
-        row0 = noise.take()
+        row0 = noise.take(self.active)  # a refill skips finished robots
         # a clean profile reads row 0 forever; one refill's ticks per call keep progress reports coming
         ticks, row_step = (noise.size - row0, 1) if noise.enabled else (noise.size, 0)
         done, running, code = loop(*controller_args, self.state, self.active, *self.world_arrays(),

@@ -51,6 +51,7 @@ import numpy as np
 from numba import njit
 
 from hillclimb.errors import SimulationError
+from sim.pcg64 import P_HI, P_INC_HI, P_INC_LO, P_LO, next_double, standard_normal, state_row
 
 BLOCK = 256
 CHANNELS = 7
@@ -145,8 +146,9 @@ class NoiseSource:
         self.wall_corr = wall_corr
         # filter state per robot; None until the first block (which starts the process stationary)
         self._wall_state: np.ndarray | None = None
-        self._rngs = [np.random.default_rng(np.random.SeedSequence([int(s) & 0xFFFFFFFF, 0xFA]))
-                      for s in seeds]
+        # each robot's numpy.random.default_rng stream, as PCG64 state words the kernels step (sim.pcg64)
+        rngs = [np.random.default_rng(np.random.SeedSequence([int(s) & 0xFFFFFFFF, 0xFA])) for s in seeds]
+        self.pcg = np.array([state_row(rng) for rng in rngs], dtype=np.uint64).reshape(len(seeds), 4)
         # a clean profile reads one zero row forever (rates are zero, so zeros change nothing)
         #: ticks of one refill
         self.size = BLOCK * blocks
@@ -154,66 +156,66 @@ class NoiseSource:
         self.row = self.size
         self.refill()
 
-    def refill(self) -> None:
-        """Draw the next block for every robot (always for all, so each robot's stream is fixed)."""
+    def refill(self, alive: np.ndarray | None = None) -> None:
+        """Draw the next block for every robot, or for those ``alive`` marks (a finished robot reads
+        no more noise; each robot's stream is its own, so skipping one changes no other's)."""
         if not self.enabled:
             self.row = 0
             return
-        for i, rng in enumerate(self._rngs):
-            for b in range(0, self.size, BLOCK):
-                draw_block(rng, self.block[i, b:b + BLOCK])
-        if self.wall_corr > 0:
-            self._filter_wall()
-        self.row = 0
-
-    def _filter_wall(self) -> None:
-        """Turn channel 3 into x[t] = a·x[t-1] + √(1-a²)·e[t] per robot, carried across blocks."""
-        a = self.wall_corr
         first = self._wall_state is None
         if self._wall_state is None:
             self._wall_state = np.zeros(self.block.shape[0])
-        wall_filter(self.block, self._wall_state, a, math.sqrt(1.0 - a * a), first)
+        a = self.wall_corr
+        everyone = np.ones(self.block.shape[0], dtype=np.bool_) if alive is None else alive
+        refill_blocks(self.pcg, self.block, everyone, self._wall_state, a, math.sqrt(1.0 - a * a), first,
+                      a > 0)
+        self.row = 0
 
-    def take(self) -> int:
-        """The row index to use this tick (refilling first when the block is used up)."""
+    def take(self, alive: np.ndarray | None = None) -> int:
+        """The row index to use this tick (refilling first when the block is used up; ``alive``: see
+        :meth:`refill`)."""
         if not self.enabled:
             return 0
         if self.row >= self.size:
-            self.refill()
+            self.refill(alive)
         row = self.row
         self.row += 1
         return row
 
 
 @njit(cache=True)
-def wall_filter(block: np.ndarray, state: np.ndarray, a: float, b0: float, first: bool) -> None:
-    """Channel 3 of every robot's block through the first-order filter, in place; ``state``: each
+def refill_blocks(pcg: np.ndarray, block: np.ndarray, alive: np.ndarray, state: np.ndarray, a: float,
+                  b0: float, first: bool, filtered: bool) -> None:
+    """Every ``alive`` robot's next blocks: per :data:`BLOCK` ticks ``rng.standard_normal((BLOCK, 4))``
+    into channels 0–3, then ``rng.random((BLOCK, 3))`` into 4–6 — the same values in the same order as
+    those Generator calls (:mod:`sim.pcg64`, robot ``i``'s generator state in ``pcg[i]``; one kernel
+    call for the batch, where one call per robot from Python cost 84 ns per robot-tick).
+
+    Then, when ``filtered``, channel 3 through the first-order filter, in place; ``state``: each
     robot's filter state, carried across blocks. ``first``: x[0] = e[0] (unit variance from the first
     tick). The same operations in the same order as ``scipy.signal.lfilter([b0], [1, -a], e,
     zi=state)`` (the filter this replaced; its direct form II transposed: y = z + b0·x, then
-    z = x·0 − y·(−a)), so the noise is bit-identical — without lfilter's per-call cost (34 ns per
-    robot-tick for one robot)."""
+    z = x·0 − y·(−a)), so the noise is bit-identical — without lfilter's per-call cost."""
     minus_a = -a
     for i in range(block.shape[0]):
-        if first:
-            block[i, 0, 3] /= math.sqrt(1.0 - a * a)
-        z = state[i]
-        for t in range(block.shape[1]):
-            x = block[i, t, 3]
-            y = z + b0 * x
-            z = x * 0.0 - y * minus_a
-            block[i, t, 3] = y
-        state[i] = z
-
-
-@njit(cache=True)
-def draw_block(rng: np.random.Generator, out: np.ndarray) -> None:
-    """One robot's block: ``rng.standard_normal((BLOCK, 4))`` into channels 0–3, then
-    ``rng.random((BLOCK, 3))`` into 4–6, the same values in the same order (numba's Generator runs
-    NumPy's algorithms on the same bit generator), without two temporaries per robot and block."""
-    for t in range(out.shape[0]):
-        for k in range(4):
-            out[t, k] = rng.standard_normal()
-    for t in range(out.shape[0]):
-        for k in range(4, CHANNELS):
-            out[t, k] = rng.random()
+        if not alive[i]:
+            continue
+        hi, lo, inc_hi, inc_lo = pcg[i, P_HI], pcg[i, P_LO], pcg[i, P_INC_HI], pcg[i, P_INC_LO]
+        for b in range(0, block.shape[1], BLOCK):
+            for t in range(b, b + BLOCK):
+                for k in range(4):
+                    hi, lo, block[i, t, k] = standard_normal(hi, lo, inc_hi, inc_lo)
+            for t in range(b, b + BLOCK):
+                for k in range(4, CHANNELS):
+                    hi, lo, block[i, t, k] = next_double(hi, lo, inc_hi, inc_lo)
+        pcg[i, P_HI], pcg[i, P_LO] = hi, lo
+        if filtered:
+            if first:
+                block[i, 0, 3] /= math.sqrt(1.0 - a * a)
+            z = state[i]
+            for t in range(block.shape[1]):
+                x = block[i, t, 3]
+                y = z + b0 * x
+                z = x * 0.0 - y * minus_a
+                block[i, t, 3] = y
+            state[i] = z
