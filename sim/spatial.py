@@ -48,8 +48,10 @@ _XMIN, _XMAX, _YMIN, _YMAX = 11, 12, 13, 14
 #: segment direction (end − start)
 _EX, _EY = 8, 9
 
-G_X0, G_Y0, G_INV, G_NX, G_NY, G_START, G_MARGIN, G_CELL, G_LO, G_HI, G_PAR, G_ANGLES = range(12)
-G_HEAD = 12
+G_X0, G_Y0, G_INV, G_NX, G_NY, G_START, G_MARGIN, G_CELL, G_LO, G_HI, G_PAR, G_ANGLES, G_BINS = range(13)
+G_HEAD = 13
+#: bins of the nearly-parallel pre-test over the pseudo-angles [0, 2) (see :func:`near_parallel`)
+PAR_BINS = 1024
 #: the ray cast's nearly-parallel bound (sim.contacts.RAY_CULL_DEN), with room for |d| ≠ 1 by rounding
 _PARALLEL = 1.01e-6
 BODY, RAY = 0, 1
@@ -58,7 +60,7 @@ BODY, RAY = 0, 1
 def _grid(segs: np.ndarray, rows: range, margin: float, cell: float) -> tuple[list[float], list[list[int]]]:
     """Header (start offsets still 0) and per-cell row lists of one grid (none below MIN_ROWS rows)."""
     if len(rows) < MIN_ROWS:
-        return [0.0, 0.0, 1.0 / cell, 0, 0, 0, margin, cell, rows.start, rows.stop, 0.0, 0], []
+        return [0.0, 0.0, 1.0 / cell, 0, 0, 0, margin, cell, rows.start, rows.stop, 0.0, 0, 0], []
     box = segs[rows.start:rows.stop]
     x0 = float(box[:, _XMIN].min()) - margin
     y0 = float(box[:, _YMIN].min()) - margin
@@ -76,7 +78,7 @@ def _grid(segs: np.ndarray, rows: range, margin: float, cell: float) -> tuple[li
         for j in range(j0, j1 + 1):
             for i in range(i0, i1 + 1):
                 cells[j * nx + i].append(k)
-    return [x0, y0, 1.0 / cell, nx, ny, 0, margin, cell, rows.start, rows.stop, 0.0, 0], cells
+    return [x0, y0, 1.0 / cell, nx, ny, 0, margin, cell, rows.start, rows.stop, 0.0, 0, 0], cells
 
 
 def _directions(segs: np.ndarray, rows: range) -> tuple[float, list[float]]:
@@ -90,6 +92,19 @@ def _directions(segs: np.ndarray, rows: range) -> tuple[float, list[float]]:
     return window, sorted(pseudo_angle(x, y) for x, y in e.tolist())
 
 
+def _parallel_bins(window: float, angles: list[float]) -> list[float]:
+    """1 for every pseudo-angle bin some direction of ``angles`` is within ``window`` of (a superset:
+    widened by half a bin and a margin far above rounding), else 0: a ray in a 0 bin is within the
+    window of no segment, so :func:`near_parallel` answers False without the binary search."""
+    width = 2.0 / PAR_BINS
+    if window >= 1.0:
+        return [1.0] * PAR_BINS
+    centres = (np.arange(PAR_BINS) + 0.5) * width
+    gap = np.abs(np.asarray(angles)[None, :] - centres[:, None])
+    near = (np.minimum(gap, 2.0 - gap) < window + 0.5 * width + 1e-9).any(axis=1)
+    return near.astype(np.float64).tolist()
+
+
 def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.ndarray:
     """The index of a compiled scene (``segments``, ``seg_bounds``); ``body_reach``: the largest reach
     of a disc test (body radius plus the longest slop or spurious-bump range)."""
@@ -97,6 +112,7 @@ def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.n
     heads: list[list[float]] = []
     all_cells: list[list[list[int]]] = []
     all_angles: list[list[float]] = []
+    all_bins: list[list[float]] = []
     for s in range(bounds.shape[0]):
         lo, ir_lo, coll_hi, hi = (int(v) for v in bounds[s])
         for kind, rows, margin, cell in ((BODY, range(lo, coll_hi), body_reach + GUARD, CELL),
@@ -107,12 +123,15 @@ def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.n
             heads.append(head)
             all_cells.append(cells)
             all_angles.append(angles)
+            all_bins.append(_parallel_bins(window, angles) if kind == RAY and angles else [])
     out: list[float] = [float(n_grids)]
     for head in heads:
         out.extend(float(v) for v in head)
     for g, angles in enumerate(all_angles):
         out[1 + g * G_HEAD + G_ANGLES] = float(len(out))
         out.extend(angles)
+        out[1 + g * G_HEAD + G_BINS] = float(len(out))
+        out.extend(all_bins[g])
     item = len(out) + sum(len(grid) + 1 for grid in all_cells)  # where the first cell's rows go
     for g, grid in enumerate(all_cells):
         out[1 + g * G_HEAD + G_START] = float(len(out))
@@ -169,8 +188,10 @@ def near_parallel(index: np.ndarray, g: int, dx: float, dy: float) -> bool:
     window = index[h + G_PAR]
     if window >= 1.0:
         return True
-    a0 = int(index[h + G_ANGLES])
     phi = pseudo_angle(dx, dy)
+    if index[int(index[h + G_BINS]) + min(PAR_BINS - 1, int(phi * (0.5 * PAR_BINS)))] == 0.0:
+        return False  # no segment direction near this bin (the binary search would find none)
+    a0 = int(index[h + G_ANGLES])
     lo, hi = 0, n
     while lo < hi:  # first direction ≥ phi
         mid = (lo + hi) // 2

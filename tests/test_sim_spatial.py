@@ -61,3 +61,31 @@ def test_nearly_parallel_rays_fall_back_to_the_scan() -> None:
     n = math.hypot(float(e[8]), float(e[9]))
     assert near_parallel(index, 1, float(e[8]) / n, float(e[9]) / n)
     assert near_parallel(index, 1, -float(e[8]) / n, -float(e[9]) / n)  # the opposite direction too
+
+
+@pytest.mark.parametrize(("name", "make"), WORLDS, ids=[n for n, _ in WORLDS])
+def test_parallel_bins_never_change_the_answer(name: str, make: object) -> None:
+    """The bin pre-test of near_parallel answers False only where the exact window test does: rays
+    exactly along, just inside and just outside every segment's window, and random ones."""
+    from sim.spatial import G_HEAD, G_HI, G_LO, G_PAR, pseudo_angle
+
+    scene = compile_scene(make(), SimConfig())  # type: ignore[operator]
+    segs, bounds = scene.segments, scene.seg_bounds
+    index = build_index(segs, bounds, BODY_RADIUS + 0.05)
+    rng = np.random.default_rng(3)
+    flagged = 0
+    for surf in range(bounds.shape[0]):
+        g = 2 * surf + 1
+        h = 1 + g * G_HEAD
+        lo, hi, window = int(index[h + G_LO]), int(index[h + G_HI]), float(index[h + G_PAR])
+        angles = [pseudo_angle(float(segs[k, 8]), float(segs[k, 9])) for k in range(lo, hi)]
+        base = [math.atan2(float(segs[k, 9]), float(segs[k, 8])) for k in range(lo, hi)]
+        tries = [b + d for b in base for d in (0.0, 0.5 * window, -0.5 * window, 2 * window, -2 * window)]
+        tries += list(rng.uniform(-math.pi, math.pi, 3000))
+        for a in tries:
+            dx, dy = math.cos(a), math.sin(a)
+            phi = pseudo_angle(dx, dy)
+            exact = window >= 1.0 or any(min(abs(x - phi), 2.0 - abs(x - phi)) < window for x in angles)
+            assert near_parallel(index, g, dx, dy) == exact, (surf, a)
+            flagged += exact
+    assert flagged > 0
