@@ -41,6 +41,7 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
 from sim.sensors import CLIFF_F, CLIFF_L, F_BUMPR, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.world.builtin import load_world
+from step_sections import SECTIONS, cycles_overhead, timed_advance
 
 
 @intrinsic
@@ -63,15 +64,16 @@ def _timed_batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n
                       noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int,
                       pose: np.ndarray, row_step: int, ticks: int, split: np.ndarray) -> tuple[int, int, int]:
     """generator.controller._batch_loop with the time-stamp counter read around its two parts:
-    ``split`` accumulates the counts of the C step, of :func:`sim.engine.advance` and the robot-ticks
-    the advances stepped."""
+    ``split`` accumulates the counts of the C step, of ``advance`` (the instrumented copy,
+    benchmarks/step_sections.py) and, from ``split[2]`` on, that copy's sections."""
     running = 0
     for k in range(ticks):
         c0 = _cycles()
         step(cs, rec_p, mask_p, out_p, n)
         c1 = _cycles()
-        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
-                          world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
+        running = timed_advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                                world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose,
+                                split[2:])
         c2 = _cycles()
         split[0] += c1 - c0
         split[1] += c2 - c1
@@ -112,7 +114,7 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
             controller = create_controller("c", n=robots)
             t1 = time.process_time()
             setup_refill = refill_cpu[0]
-            split = np.zeros(2)
+            split = np.zeros(3 + len(SECTIONS))
             kernel_cpu = 0.0
             # CController.step_closed_loop and Simulator.step_many, with the kernel timed
             controller._bind(sim.inputs, sim.active)
@@ -135,17 +137,30 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
             total = time.process_time() - t0
         finally:
             NoiseSource.refill = plain_refill  # type: ignore[method-assign]
+    # the instrumented copy must be advance: the same batch through the toolkit's own loop
+    check = Simulator(world, seeds=list(range(robots)), faults="thesis", max_time=duration)
+    plain = create_controller("c", n=robots)
+    while check.running:
+        plain.step_closed_loop(check)
+    if not np.array_equal(check.state, sim.state):
+        raise SystemExit("benchmarks/step_sections.py no longer matches sim.engine.advance: copy it again")
     robot_ticks = int(sim.state[:, S_ENDT].sum())
     ns = 1e9 / robot_ticks
     refill = refill_cpu[0] - setup_refill
     python = total - (t1 - t0) - refill - kernel_cpu
-    c_share = split[0] / split.sum()
+    c_share = split[0] / (split[0] + split[1])
+    # the sections' counts less what an empty section costs, shared out over the advance time
+    overhead = cycles_overhead(100_000)
+    sections = np.maximum(split[2:2 + len(SECTIONS)] - overhead * split[2 + len(SECTIONS)], 0.0)
+    advance_cpu = kernel_cpu * (1 - c_share)
     rows = [("whole run (CPU of the process)", total),
             ("  building the simulator and controller (incl. first noise block)", t1 - t0),
             ("  noise refills (Python loop over NoiseSource.refill)", refill),
             ("  Python between kernel calls", python),
             ("  loop kernel: C hc_step_batch (all robots, finished ones masked)", kernel_cpu * c_share),
-            ("  loop kernel: advance", kernel_cpu * (1 - c_share))]
+            ("  loop kernel: advance", advance_cpu)]
+    rows += [(f"    {name}", advance_cpu * part / sections.sum()) for name, part in zip(SECTIONS, sections,
+                                                                                      strict=True)]
     where = "generated worlds, one each" if generated else "NHC1"
     print(f"end to end: {robots} robots ({where}), C, thesis faults, {duration:g} s: {robot_ticks} "
           f"robot-ticks of running robots, {robot_ticks / total / 1e6:.2f} M robot-ticks/s per core; "
