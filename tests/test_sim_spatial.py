@@ -89,3 +89,56 @@ def test_parallel_bins_never_change_the_answer(name: str, make: object) -> None:
             assert near_parallel(index, g, dx, dy) == exact, (surf, a)
             flagged += exact
     assert flagged > 0
+
+
+def _touch_reference(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: int, hi: int,
+                     both_cone: float, behind_range: float) -> tuple[bool, bool, bool]:
+    """touch_scan as it was before its pre-tests: every row's hypot distance and atan2 direction."""
+    left = right = behind = False
+    reach = BODY_RADIUS + max(1e-6, behind_range)
+    for k in range(lo, hi):
+        ax, ay, dx, dy = (float(v) for v in segs[k, [1, 2, 8, 9]])
+        t = min(1.0, max(0.0, ((px - ax) * dx + (py - ay) * dy) * float(segs[k, 10])))
+        cx, cy = ax + t * dx, ay + t * dy
+        d = math.hypot(px - cx, py - cy)
+        if d > reach:
+            continue
+        rx, ry = cx - px, cy - py
+        beta = math.atan2(-s * rx + c * ry, c * rx + s * ry)
+        if abs(beta) > 0.5 * math.pi:
+            if d < BODY_RADIUS + behind_range:
+                behind = True
+        elif d < BODY_RADIUS + 1e-6:
+            if abs(beta) <= both_cone:
+                left = right = True
+            elif beta > 0:
+                left = True
+            else:
+                right = True
+    return left, right, behind
+
+
+def test_bumper_scan_pre_tests_change_no_reading() -> None:
+    """touch_scan skips the hypot and the atan2 where their outcome is certain: the same readings
+    as computing both for every row, for bodies touching, near and just out of reach of walls."""
+    scene = compile_scene(load_world("nhc1"), SimConfig())
+    segs, bounds = scene.segments, scene.seg_bounds
+    index = build_index(segs, bounds, BODY_RADIUS + 0.05)
+    lo, coll_hi = int(bounds[0, 0]), int(bounds[0, 2])
+    rng = np.random.default_rng(5)
+    seen = set()
+    for k in range(4000):
+        seg = segs[lo + k % (coll_hi - lo)]
+        t = rng.uniform(0.0, 1.0)
+        ln = math.hypot(float(seg[8]), float(seg[9]))
+        nx, ny = -float(seg[9]) / ln, float(seg[8]) / ln
+        gap = [0.0, 1e-7, 0.02, 0.0499999, 0.05, 0.0500001, 0.06][k % 7] * (1 if k % 2 else -1)
+        px = float(seg[1]) + t * float(seg[8]) + nx * (BODY_RADIUS + gap)
+        py = float(seg[2]) + t * float(seg[9]) + ny * (BODY_RADIUS + gap)
+        toward = math.atan2(ny, nx) + (0.5 * math.pi if k % 2 else 0.0)  # straight at or along the wall
+        h = rng.uniform(-math.pi, math.pi) if k % 3 else toward
+        c, s = math.cos(h), math.sin(h)
+        got = touch_scan(px, py, c, s, segs, lo, coll_hi, 0.3, 0.05, index, 0)
+        assert got == _touch_reference(px, py, c, s, segs, lo, coll_hi, 0.3, 0.05), (k, px, py, h)
+        seen.add(got)
+    assert len(seen) >= 5  # bumps left/right/both and behind all occurred
