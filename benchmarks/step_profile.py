@@ -30,7 +30,6 @@ from llvmlite import ir
 from numba import njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
-from step_sections import SECTIONS, cycles_overhead, timed_advance
 
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
@@ -42,6 +41,7 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
 from sim.sensors import CLIFF_F, CLIFF_L, F_BUMPR, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.world.builtin import load_world
+from step_sections import SECTIONS, cycles_overhead, timed_advance
 
 
 @intrinsic

@@ -25,21 +25,6 @@ CONTACT_SLOP = 0.001
 #: a bumper is pressed only by a real contact (the body was pushed out to exactly its radius), so a
 #: bump always comes with the collision's deceleration (thesis 4.3)
 BUMP_SLOP = 1e-6
-#: relative margin of the squared-distance pre-tests: a squared distance above (1 + FAR)·r² means
-#: ``math.hypot`` (within an ulp of the true distance) gives more than r too, so the segment is
-#: skipped exactly where the hypot test would skip it, without the hypot (~15 ns)
-FAR = 1e-9
-
-
-@njit(cache=True, inline="always")
-def farther_than(px: float, py: float, segs: np.ndarray, k: int, r2: float) -> bool:
-    """Whether segment row ``k`` is certainly farther than ``r`` from (px, py) (``r2`` = (1 + FAR)·r²),
-    by the closest point of :func:`closest_k` (the same arithmetic) and a squared distance."""
-    ax, ay, dx, dy = segs[k, 1], segs[k, 2], segs[k, 8], segs[k, 9]
-    t = ((px - ax) * dx + (py - ay) * dy) * segs[k, 10]
-    t = min(1.0, max(0.0, t))
-    ex, ey = px - (ax + t * dx), py - (ay + t * dy)
-    return ex * ex + ey * ey > r2
 
 
 @njit(cache=True)
@@ -100,16 +85,14 @@ def _push_out(px: float, py: float, segs: np.ndarray, a: int, b: int, listed: bo
     contact = False
     best, nbx, nby = 0.0, 0.0, 0.0
     reach = BODY_RADIUS + CONTACT_SLOP
-    far = (1.0 + FAR) * reach * reach
     x0, y0 = px, py
     for _ in range(2):
         pushed = False
         for j in range(a, b):
             k = int(index[j]) if listed else j
-            # cheap rejection by the segment's bounding box, then by the squared distance (neither
-            # a contact nor a push lies beyond the reach)
+            # cheap rejection by the segment's bounding box
             if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
-                    or py - reach > segs[k, 14]) or farther_than(px, py, segs, k, far):
+                    or py - reach > segs[k, 14]):
                 continue
             cx, cy, d = closest_k(px, py, segs, k)
             if d < reach:
@@ -257,29 +240,17 @@ def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: i
     right = False
     behind = False
     reach = BODY_RADIUS + max(BUMP_SLOP, behind_range)
-    far = (1.0 + FAR) * reach * reach
     a, b, listed = disc_slot(index, g, px, py, reach)
     for j in range(a, b):
         k = int(index[j]) if listed else j
         if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
-                or py - reach > segs[k, 14]) or farther_than(px, py, segs, k, far):
+                or py - reach > segs[k, 14]):
             continue
         cx, cy, d = closest_k(px, py, segs, k)
         if d > reach:
             continue
         rx, ry = cx - px, cy - py
-        ahead, side = c * rx + s * ry, -s * rx + c * ry
-        if d >= BODY_RADIUS + BUMP_SLOP:
-            # no bumper: only "behind" counts, |atan2(side, ahead)| > π/2, i.e. ahead < 0; decided
-            # without the atan2 where the angle is certainly more than its rounding away from π/2,
-            # else by the atan2 itself
-            if ahead > 1e-9 * abs(side):
-                continue
-            if ahead < -1e-9 * abs(side):
-                if d < BODY_RADIUS + behind_range:
-                    behind = True
-                continue
-        beta = math.atan2(side, ahead)  # contact direction, CCW from forward
+        beta = math.atan2(-s * rx + c * ry, c * rx + s * ry)  # contact direction, CCW from forward
         if abs(beta) > 0.5 * math.pi:
             if d < BODY_RADIUS + behind_range:
                 behind = True
