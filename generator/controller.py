@@ -138,7 +138,15 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
                  presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
                  ticks: int) -> tuple[int, int, int]:
     """As :func:`_batch_loop` through Open Interface frames and ``hc_stream_step_batch``; stops before
-    advancing a tick whose frame the C parser rejected."""
+    advancing a tick whose frame the C parser rejected. The arrays are borrowed (sim.borrow: the
+    caller holds them), so the calls and row views inside make no reference counting."""
+    raw, frames, moves, bools = borrowed(raw), borrowed(frames), borrowed(moves), borrowed(bools)
+    bits = borrowed(bits)
+    states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
+    phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
+    segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
+    cfg, worlds, faults, presses = borrowed(cfg), borrowed(worlds), borrowed(faults), borrowed(presses)
+    world_of = borrowed(world_of)
     running = 0
     for k in range(ticks):
         encode_frames(raw, frames, moves, bools, bits)
