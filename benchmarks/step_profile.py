@@ -36,7 +36,7 @@ from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
 from sim.contacts import ray_cast, resolve_xy, touch_scan
 from sim.controllers import create_controller
-from sim.engine import Simulator, advance, wheels_on_ground, world_slices
+from sim.engine import NOISE_ROBOT_BLOCKS, Simulator, advance, wheels_on_ground, world_slices
 from sim.kinematics import S_H, S_OUT, S_SURF, S_U, S_V, S_VL, change_surface, frame, wheel_travel
 from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
@@ -115,9 +115,9 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
     refill_cpu = [0.0]
     plain_refill = NoiseSource.refill
 
-    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None) -> None:
+    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
         t = time.process_time()
-        plain_refill(self, alive)
+        plain_refill(self, alive, blocks)
         refill_cpu[0] += time.process_time() - t
 
     for warm in (True, False):
@@ -141,7 +141,7 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
                     controller._right, controller._phase)
             while sim.running:
                 noise = sim.noise
-                row0 = noise.take(sim.active)
+                row0 = noise.take(sim.active, max(1, NOISE_ROBOT_BLOCKS // max(1, sim.running)))
                 ticks = noise.size - row0
                 k0 = time.process_time()
                 done, running, _ = _timed_batch_loop(*args, sim.state, sim.active, *sim.world_arrays(),

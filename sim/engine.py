@@ -442,7 +442,9 @@ class Simulator:
         robot is running or the controller reports a non-zero status (that tick is then not advanced).
         Returns the controller status (0 = fine)."""
         noise = self.noise
-        row0 = noise.take(self.active)  # a refill skips finished robots
+        # a refill skips finished robots, and draws more ticks at once as fewer run (fewer Python
+        # round trips per robot-tick: a batch of generated worlds ends with one robot running)
+        row0 = noise.take(self.active, max(1, NOISE_ROBOT_BLOCKS // max(1, self.running)))
         # a clean profile reads row 0 forever; one refill's ticks per call keep progress reports coming
         ticks, row_step = (noise.size - row0, 1) if noise.enabled else (noise.size, 0)
         done, running, code = loop(*controller_args, self.state, self.active, *self.world_arrays(),

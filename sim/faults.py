@@ -156,12 +156,17 @@ class NoiseSource:
         self.row = self.size
         self.refill()
 
-    def refill(self, alive: np.ndarray | None = None) -> None:
+    def refill(self, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
         """Draw the next block for every robot, or for those ``alive`` marks (a finished robot reads
-        no more noise; each robot's stream is its own, so skipping one changes no other's)."""
+        no more noise; each robot's stream is its own, so skipping one changes no other's).
+        ``blocks``: draw that many :data:`BLOCK`-tick blocks from now on (the same numbers as that
+        many refills, see the class doc; the engine draws more per refill as fewer robots run)."""
         if not self.enabled:
             self.row = 0
             return
+        if blocks is not None and blocks * BLOCK != self.size:
+            self.size = BLOCK * blocks
+            self.block = np.zeros((self.block.shape[0], self.size, CHANNELS))
         first = self._wall_state is None
         if self._wall_state is None:
             self._wall_state = np.zeros(self.block.shape[0])
@@ -171,13 +176,13 @@ class NoiseSource:
                       a > 0)
         self.row = 0
 
-    def take(self, alive: np.ndarray | None = None) -> int:
-        """The row index to use this tick (refilling first when the block is used up; ``alive``: see
-        :meth:`refill`)."""
+    def take(self, alive: np.ndarray | None = None, blocks: int | None = None) -> int:
+        """The row index to use this tick (refilling first when the block is used up; ``alive``,
+        ``blocks``: see :meth:`refill`)."""
         if not self.enabled:
             return 0
         if self.row >= self.size:
-            self.refill(alive)
+            self.refill(alive, blocks)
         row = self.row
         self.row += 1
         return row

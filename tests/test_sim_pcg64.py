@@ -49,3 +49,19 @@ def test_standard_normals_match_numpy_including_the_ziggurat_tail() -> None:
     # values beyond the base strip's edge come only from the tail branch (idx 0); ~80 expected here
     assert int((np.abs(mine) > ZIGGURAT_R).sum()) > 20
     assert np.array_equal(p, state_row(rng))
+
+
+def test_refills_of_changing_size_continue_the_same_stream() -> None:
+    """The engine draws more blocks per refill as robots finish (NoiseSource.refill ``blocks``) and
+    skips finished robots: a running robot's numbers stay those of one-block refills."""
+    from sim.faults import BLOCK, FaultProfile, NoiseSource
+
+    a = FaultProfile.named("thesis").wall_correlation(0.015)
+    one = NoiseSource([4, 8], enabled=True, wall_corr=a)
+    grown = NoiseSource([4, 8], enabled=True, wall_corr=a)
+    alive = np.array([False, True])
+    grown.refill(alive, blocks=3)
+    for b in range(3):
+        one.refill()
+        assert np.array_equal(grown.block[1, b * BLOCK:(b + 1) * BLOCK], one.block[1])
+    assert grown.size == 3 * BLOCK
