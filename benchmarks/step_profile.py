@@ -1,5 +1,15 @@
 """Where a robot-tick goes: ns per robot-tick of each piece of the simulator's step (issue 9, "Speed of
-the step"), timed on robot states recorded in a real closed-loop run.
+the step").
+
+First a whole closed-loop run as ``benchmarks/step_speed.py`` figure 1 makes it (``--robots`` NHC1
+robots or generated worlds, C controller in the simulator's loop, thesis faults, ``--time`` s), its
+process CPU split so the rows add up to the whole: building the simulator, the noise refills, the
+Python between kernel calls, and the loop kernel divided by the CPU's time-stamp counter between the
+C step and the sections of an instrumented copy of ``advance_robot`` (``benchmarks/step_sections.py``;
+the run is checked state for state against the plain loop). The counter reads cost time of their own
+(their row): the instrumented run is slower than a plain one, the other rows are its share.
+
+Then each piece alone, timed on robot states recorded in a real closed-loop run:
 
 A batch of ``--robots`` NHC1 robots (C controller, thesis faults) runs to ``--at`` seconds; the running
 robots' states, inputs and wheel commands are the inputs every piece is then timed on, each piece
@@ -26,11 +36,8 @@ import time
 from typing import Any
 
 import numpy as np
-from llvmlite import ir
-from numba import njit, types
-from numba.core import cgutils
-from numba.extending import intrinsic
-from step_sections import SECTIONS, cycles_overhead, timed_advance_robot
+from numba import njit
+from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance_robot
 
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
@@ -42,18 +49,6 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
 from sim.sensors import CLIFF_F, CLIFF_L, F_BUMPR, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.world.builtin import load_world
-
-
-@intrinsic
-def _cycles(typingctx: Any) -> Any:
-    """The CPU's time-stamp counter (``llvm.readcyclecounter``: rdtsc on x86), for splitting the time
-    of one kernel call between its parts in place."""
-    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
-        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.IntType(64), []),
-                                            "llvm.readcyclecounter")
-        return builder.call(fn, [])
-
-    return types.uint64(), codegen
 
 
 @njit
@@ -165,19 +160,22 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
     ns = 1e9 / robot_ticks
     refill = refill_cpu[0] - setup_refill
     python = total - (t1 - t0) - refill - kernel_cpu
-    c_share = split[0] / (split[0] + split[1])
-    # the sections' counts less what an empty section costs, shared out over the advance time
+    # cycles -> CPU seconds of the kernel; every section (and the C step's pair) less what an empty
+    # section costs (two counter reads), the reads themselves a row of their own, so the rows add up
     overhead = cycles_overhead(100_000)
-    sections = np.maximum(split[2:2 + len(SECTIONS)] - overhead * split[2 + len(SECTIONS)], 0.0)
-    advance_cpu = kernel_cpu * (1 - c_share)
+    stepped = split[2 + len(SECTIONS)]
+    scale = kernel_cpu / (split[0] + split[1])
+    c_cycles = max(split[0] - overhead * stepped, 0.0)
+    sections = np.maximum(split[2:2 + len(SECTIONS)] - overhead * stepped, 0.0)
+    reads = split[0] + split[1] - c_cycles - sections.sum()
     rows = [("whole run (CPU of the process)", total),
             ("  building the simulator and controller (incl. first noise block)", t1 - t0),
-            ("  noise refills (Python loop over NoiseSource.refill)", refill),
+            ("  noise refills (Python: NoiseSource.refill, one kernel call)", refill),
             ("  Python between kernel calls", python),
-            ("  loop kernel: C hc_step_batch (all robots, finished ones masked)", kernel_cpu * c_share),
-            ("  loop kernel: advance", advance_cpu)]
-    rows += [(f"    {name}", advance_cpu * part / sections.sum()) for name, part in zip(SECTIONS, sections,
-                                                                                      strict=True)]
+            ("  loop kernel: C hc_step_batch (robot by robot)", c_cycles * scale),
+            ("  loop kernel: advance_robot", sections.sum() * scale)]
+    rows += [(f"    {name}", part * scale) for name, part in zip(SECTIONS, sections, strict=True)]
+    rows += [("  loop kernel: the profile's counter reads (absent from a plain run)", reads * scale)]
     where = "generated worlds, one each" if generated else "NHC1"
     print(f"end to end: {robots} robots ({where}), C, thesis faults, {duration:g} s: {robot_ticks} "
           f"robot-ticks of running robots, {robot_ticks / total / 1e6:.2f} M robot-ticks/s per core; "
