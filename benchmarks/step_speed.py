@@ -11,10 +11,12 @@
    their results are checked equal) — goal ≥ 150×.
 
 ``--baseline DIR`` runs the same measurements again in a subprocess on another checkout (e.g. the code
-before an optimization), so both sets of figures come from the same load on a shared machine.
+before an optimization), so both sets of figures come from the same load on a shared machine;
+``--repeat N`` measures both N times, interleaved, and prints the best figure of each (on a loaded
+machine single runs of the same code differed by 15 %).
 
-Run: ``python benchmarks/step_speed.py [--worlds 1000] [--baseline /path/to/old/checkout]``. Figures are
-printed, never asserted; compilation is excluded (warm-up runs first).
+Run: ``python benchmarks/step_speed.py [--worlds 1000] [--baseline /path/to/old/checkout] [--repeat 3]``.
+Figures are printed, never asserted; compilation is excluded (warm-up runs first).
 """
 
 from __future__ import annotations
@@ -87,6 +89,22 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
     return out
 
 
+def best(kept: dict[str, Any] | None, new: dict[str, Any]) -> dict[str, Any]:
+    """The better of two measurements, figure by figure (least CPU for the same work; a load spike
+    on a shared machine only ever slows a run down)."""
+    if kept is None:
+        return new
+    out = dict(kept)
+    for key in ("batch", "generated"):
+        if new[key][0] / new[key][1] > kept[key][0] / kept[key][1]:
+            out[key] = new[key]
+    ticks, c_cpu, s_cpu, same, c_setup, s_setup = kept["mission"]
+    n = new["mission"]
+    out["mission"] = (ticks, min(c_cpu, n[1]), min(s_cpu, n[2]), same and n[3], min(c_setup, n[4]),
+                      min(s_setup, n[5]))
+    return out
+
+
 def report(label: str, f: dict[str, Any], args: argparse.Namespace) -> None:
     ticks, cpu = f["batch"]
     print(f"[{label}] 1. NHC1, {args.robots} robots, C, thesis faults, {args.time:g} s: "
@@ -114,25 +132,33 @@ def main() -> int:
                     help="robots of different worlds per batch (figure 2; 10: a spec's default batch)")
     ap.add_argument("--mission-time", type=float, default=600.0)
     ap.add_argument("--baseline", type=Path, help="another checkout to measure in the same run")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="measure this tree and the baseline this often, interleaved; print the best of each")
     ap.add_argument("--json", action="store_true", help=argparse.SUPPRESS)  # the baseline's output
     args = ap.parse_args()
     if args.json:
         print(json.dumps(figures(args)))
         return 0
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    mine = figures(args)
+    mine: dict[str, Any] | None = None
+    old: dict[str, Any] | None = None
+    for _ in range(args.repeat):  # interleaved, so both see the same load; the best of each kept
+        mine = best(mine, figures(args))
+        if args.baseline:
+            cmd = [sys.executable, str(Path(__file__).resolve()), "--json", "--robots", str(args.robots),
+                   "--time", str(args.time), "--worlds", str(args.worlds), "--cap", str(args.cap),
+                   "--group", str(args.group),
+                   "--mission-time", str(args.mission_time)]
+            env = {**os.environ, "PYTHONPATH": str(args.baseline.resolve())}
+            done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False,
+                                  cwd=args.baseline)
+            if done.returncode != 0:
+                print(f"baseline failed: {done.stderr.strip()[-500:]}")
+                return 1
+            old = best(old, json.loads(done.stdout.strip().splitlines()[-1]))
+    assert mine is not None
     report("this tree", mine, args)
-    if args.baseline:
-        cmd = [sys.executable, str(Path(__file__).resolve()), "--json", "--robots", str(args.robots),
-               "--time", str(args.time), "--worlds", str(args.worlds), "--cap", str(args.cap),
-               "--group", str(args.group),
-               "--mission-time", str(args.mission_time)]
-        env = {**os.environ, "PYTHONPATH": str(args.baseline.resolve())}
-        done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False, cwd=args.baseline)
-        if done.returncode != 0:
-            print(f"baseline failed: {done.stderr.strip()[-500:]}")
-            return 1
-        old = json.loads(done.stdout.strip().splitlines()[-1])
+    if old is not None:
         report("baseline", old, args)
         for key, name in (("batch", "NHC1 batch"), ("generated", "generated worlds (simulation)")):
             print(f"speed-up {name}: {(mine[key][0] / mine[key][1]) / (old[key][0] / old[key][1]):.2f}×")
