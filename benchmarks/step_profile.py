@@ -5,7 +5,7 @@ First a whole closed-loop run as ``benchmarks/step_speed.py`` figure 1 makes it 
 robots or generated worlds, C controller in the simulator's loop, thesis faults, ``--time`` s), its
 process CPU split so the rows add up to the whole: building the simulator, the noise refills, the
 Python between kernel calls, and the loop kernel divided by the CPU's time-stamp counter between the
-C step and the sections of an instrumented copy of ``advance_robot`` (``benchmarks/step_sections.py``;
+C step and the sections of an instrumented copy of ``advance`` (``benchmarks/step_sections.py``;
 the run is checked state for state against the plain loop). The counter reads cost time of their own
 (their row): the instrumented run is slower than a plain one, the other rows are its share.
 
@@ -37,13 +37,13 @@ from typing import Any
 
 import numpy as np
 from numba import njit
-from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance_robot
+from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance
 
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
 from sim.contacts import ray_cast, resolve_xy, touch_scan
 from sim.controllers import create_controller
-from sim.engine import NOISE_ROBOT_BLOCKS, Simulator, advance, wheels_on_ground, world_slices
+from sim.engine import NOISE_ROBOT_BLOCKS, Simulator, advance, wheels_on_ground
 from sim.kinematics import S_H, S_OUT, S_SURF, S_U, S_V, S_VL, change_surface, frame, wheel_travel
 from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
@@ -52,45 +52,29 @@ from sim.world.builtin import load_world
 
 
 @njit
-def _timed_batch_loop(step: Any, cs: int, cs_size: int, rec_p: int, rec_size: int, mask_p: int, out_p: int,
-                      out_size: int, n: int, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
-                      states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
-                      index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, worlds: np.ndarray,
-                      world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray,
-                      presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int, ticks: int,
-                      split: np.ndarray) -> tuple[int, int, int]:
-    """generator.controller._batch_loop (robot by robot) with the time-stamp counter read around its
-    two parts: ``split`` accumulates the counts of the C step, of ``advance_robot`` (the instrumented
-    copy, benchmarks/step_sections.py) and, from ``split[2]`` on, that copy's sections."""
-    states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
-    phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
-    segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
-    cfg, worlds, faults, presses = borrowed(cfg), borrowed(worlds), borrowed(faults), borrowed(presses)
-    done, running = 0, 0
-    for i in range(states.shape[0]):
-        w_segs, w_bounds, w_index, w_ramps, w_cfg = world_slices(world_of[i], segs, bounds, index, ramps, cfg,
-                                                                 worlds)
-        cs_i, rec_i, mask_i, out_i = cs + i * cs_size, rec_p + i * rec_size, mask_p + i, out_p + i * out_size
-        alive = states[i, S_OUT] == RUNNING
-        for k in range(ticks):
-            c0 = _cycles()
-            if active[i]:
-                step(cs_i, rec_i, mask_i, out_i, 1)
-            c1 = _cycles()
-            alive = timed_advance_robot(states, i, active, left, right, phases, w_segs, w_bounds, w_index,
-                                        w_ramps, w_cfg, faults, noise, row0 + k * row_step, rec, presses,
-                                        tick0 + k, pose, split[2:])
-            c2 = _cycles()
-            split[0] += c1 - c0
-            split[1] += c2 - c1
-            if not alive:
-                done = max(done, k + 1)
-                break
-        if alive:
-            running += 1
-    if running:
-        done = ticks
-    return done, running, 0
+def _timed_batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
+                      right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
+                      segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray,
+                      cfg: np.ndarray, worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray,
+                      noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int,
+                      pose: np.ndarray, row_step: int, ticks: int, split: np.ndarray) -> tuple[int, int, int]:
+    """generator.controller._batch_loop with the time-stamp counter read around its two parts:
+    ``split`` accumulates the counts of the C step, of ``advance`` (the instrumented copy,
+    benchmarks/step_sections.py) and, from ``split[2]`` on, that copy's sections."""
+    running = 0
+    for k in range(ticks):
+        c0 = _cycles()
+        step(cs, rec_p, mask_p, out_p, n)
+        c1 = _cycles()
+        running = timed_advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                                world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose,
+                                split[2:])
+        c2 = _cycles()
+        split[0] += c1 - c0
+        split[1] += c2 - c1
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
 
 
 def end_to_end(robots: int, duration: float, generated: bool) -> None:
@@ -130,10 +114,9 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
             # CController.step_closed_loop and Simulator.step_many, with the kernel timed
             controller._bind(sim.inputs, sim.active)
             batch, _ = _kernel_entries(Path(controller.library._name))
-            args = (batch, controller.instances.ctypes.data, controller.instances.size // robots,
-                    sim.inputs.ctypes.data, sim.inputs.itemsize, sim.active.ctypes.data,
-                    controller.outputs.ctypes.data, controller.outputs.itemsize, robots, controller._left,
-                    controller._right, controller._phase)
+            args = (batch, controller.instances.ctypes.data, sim.inputs.ctypes.data, sim.active.ctypes.data,
+                    controller.outputs.ctypes.data, robots, controller._left, controller._right,
+                    controller._phase)
             while sim.running:
                 noise = sim.noise
                 row0 = noise.take(sim.active, max(1, NOISE_ROBOT_BLOCKS // max(1, sim.running)))
@@ -155,7 +138,7 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
     while check.running:
         plain.step_closed_loop(check)
     if not np.array_equal(check.state, sim.state):
-        raise SystemExit("benchmarks/step_sections.py no longer matches sim.engine.advance_robot")
+        raise SystemExit("benchmarks/step_sections.py no longer matches sim.engine.advance")
     robot_ticks = int(sim.state[:, S_ENDT].sum())
     ns = 1e9 / robot_ticks
     refill = refill_cpu[0] - setup_refill
@@ -172,8 +155,8 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
             ("  building the simulator and controller (incl. first noise block)", t1 - t0),
             ("  noise refills (Python: NoiseSource.refill, one kernel call)", refill),
             ("  Python between kernel calls", python),
-            ("  loop kernel: C hc_step_batch (robot by robot)", c_cycles * scale),
-            ("  loop kernel: advance_robot", sections.sum() * scale)]
+            ("  loop kernel: C hc_step_batch (finished robots masked)", c_cycles * scale),
+            ("  loop kernel: advance", sections.sum() * scale)]
     rows += [(f"    {name}", part * scale) for name, part in zip(SECTIONS, sections, strict=True)]
     rows += [("  loop kernel: the profile's counter reads (absent from a plain run)", reads * scale)]
     where = "generated worlds, one each" if generated else "NHC1"

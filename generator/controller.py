@@ -22,10 +22,8 @@ from generator.c_layout import OUTPUTS_DTYPE
 from generator.oi_stream import STATUS_MESSAGES, FrameEncoder, StreamError, encode_frames
 from hillclimb.errors import BuildError, GenerationError, SimulationError
 from sim.borrow import borrowed
-from sim.engine import Simulator, advance, advance_robot, world_slices
+from sim.engine import Simulator, advance
 from sim.interface import INPUTS_DTYPE
-from sim.kinematics import S_OUT
-from sim.referee import RUNNING
 from statecharts.loader import load_chart
 from statecharts.model import ChartModel
 
@@ -87,45 +85,22 @@ def _kernel_entries(path: Path) -> tuple[Any, Any]:
 
 
 @njit(cache=True)
-def _batch_loop(step: Any, cs: int, cs_size: int, rec_p: int, rec_size: int, mask_p: int, out_p: int,
-                out_size: int, n: int, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
-                states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
-                index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, worlds: np.ndarray,
-                world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray,
-                presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
+def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
+                right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
+                segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
+                worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int,
+                rec: np.ndarray, presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
                 ticks: int) -> tuple[int, int, int]:
     """``ticks`` control periods of ``hc_step_batch`` then the simulator (see Simulator.step_many);
-    like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls).
-
-    Robot by robot: all ``ticks`` periods of robot 0 (its C instance stepped alone, ``hc_step_batch``
-    with n = 1 at its offsets), then robot 1, ... The robots are independent (each C instance and
-    state row is its own, sim.engine.advance_robot), so this gives exactly the lockstep results
-    (tests/test_sim_reference.py), while one robot's controller instance (``cs_size`` bytes, 105 kB
-    with the thesis's grid), state row, inputs record and noise rows stay in the core's caches for
-    all its periods instead of being evicted by the 255 others between two of its ticks (issue 9)."""
-    states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
-    phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
-    segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
-    cfg, worlds, faults, presses = borrowed(cfg), borrowed(worlds), borrowed(faults), borrowed(presses)
-    done, running = 0, 0
-    for i in range(states.shape[0]):
-        w_segs, w_bounds, w_index, w_ramps, w_cfg = world_slices(world_of[i], segs, bounds, index, ramps, cfg,
-                                                                 worlds)
-        cs_i, rec_i, mask_i, out_i = cs + i * cs_size, rec_p + i * rec_size, mask_p + i, out_p + i * out_size
-        alive = states[i, S_OUT] == RUNNING
-        for k in range(ticks):
-            if active[i]:
-                step(cs_i, rec_i, mask_i, out_i, 1)
-            alive = advance_robot(states, i, active, left, right, phases, w_segs, w_bounds, w_index, w_ramps,
-                                  w_cfg, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
-            if not alive:
-                done = max(done, k + 1)
-                break
-        if alive:
-            running += 1
-    if running:
-        done = ticks
-    return done, running, 0
+    like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls)."""
+    running = 0
+    for k in range(ticks):
+        step(cs, rec_p, mask_p, out_p, n)
+        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                          world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
 
 
 @njit(cache=True)
@@ -279,8 +254,7 @@ class CController:
         commands = (self._left, self._right, self._phase)
         self._stepped = True
         if not self.via_stream:
-            sim.step_many(_batch_loop, (batch, cs, self.instances.size // self.n, rec_p, sim.inputs.itemsize,
-                                        mask_p, out_p, self.outputs.itemsize, self.n, *commands))
+            sim.step_many(_batch_loop, (batch, cs, rec_p, mask_p, out_p, self.n, *commands))
             return
         assert self._encoder is not None
         frames_p, status_p = self._encoder.frames.ctypes.data, self._status.ctypes.data

@@ -182,19 +182,6 @@ def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: 
 
 
 @njit(cache=True)
-def world_slices(w: int, all_segs: np.ndarray, all_bounds: np.ndarray, all_index: np.ndarray,
-                 all_ramps: np.ndarray, all_cfg: np.ndarray,
-                 worlds: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """World ``w``'s segments, segment bounds, spatial index, ramps and settings: views of the stacked
-    arrays (see :func:`advance`)."""
-    return (all_segs[worlds[w, W_SEGS]:worlds[w + 1, W_SEGS]],
-            all_bounds[worlds[w, W_BOUNDS]:worlds[w + 1, W_BOUNDS]],
-            all_index[worlds[w, W_INDEX]:worlds[w + 1, W_INDEX]],
-            all_ramps[worlds[w, W_RAMPS]:worlds[w + 1, W_RAMPS]],
-            all_cfg[worlds[w, W_CFG]:worlds[w + 1, W_CFG]])
-
-
-@njit(cache=True)
 def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
             all_segs: np.ndarray, all_bounds: np.ndarray, all_index: np.ndarray, all_ramps: np.ndarray,
             all_cfg: np.ndarray, worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray,
@@ -215,121 +202,111 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
     running = 0
     current = -1
     segs, bounds, index, ramps, cfg = all_segs, all_bounds, all_index, all_ramps, all_cfg
+    nsub, dt, dt_s, vmax, terrain = 1, 0.0, 0.0, 0.0, False
     for i in range(states.shape[0]):
+        st = states[i]
+        if st[S_OUT] != RUNNING:
+            active[i] = False
+            continue
         w = world_of[i]
         if w != current:  # robots of one world are usually neighbours: slice once per run of them
             current = w
-            segs, bounds, index, ramps, cfg = world_slices(w, all_segs, all_bounds, all_index, all_ramps,
-                                                           all_cfg, worlds)
-        if advance_robot(states, i, active, left, right, phases, segs, bounds, index, ramps, cfg, faults,
-                         noise, row, rec, presses, tick, pose):
+            segs = all_segs[worlds[w, W_SEGS]:worlds[w + 1, W_SEGS]]
+            bounds = all_bounds[worlds[w, W_BOUNDS]:worlds[w + 1, W_BOUNDS]]
+            index = all_index[worlds[w, W_INDEX]:worlds[w + 1, W_INDEX]]
+            ramps = all_ramps[worlds[w, W_RAMPS]:worlds[w + 1, W_RAMPS]]
+            cfg = all_cfg[worlds[w, W_CFG]:worlds[w + 1, W_CFG]]
+            nsub = int(cfg[C_SUB])
+            dt = cfg[C_DT]
+            dt_s = dt / nsub
+            vmax = cfg[C_VMAX] / 1000.0
+            terrain = has_terrain(cfg)
+        judge_phase(st, ramps, int(phases[i]), tick, cfg)
+        if st[S_OUT] != RUNNING:
+            active[i] = False
+            continue
+        target_l = max(-vmax, min(vmax, left[i] / 1000.0))
+        target_r = max(-vmax, min(vmax, right[i] / 1000.0))
+        v_before = st[S_VLIN]
+        fell = False
+        for _ in range(nsub):
+            surf = int(st[S_SURF])
+            vl, sl = wheel_travel(st[S_VL], target_l, cfg[C_ACC], dt_s)
+            vr, sr = wheel_travel(st[S_VR], target_r, cfg[C_ACC], dt_s)
+            st[S_VL], st[S_VR] = vl, vr
+            # a drive wheel over a drop spins in the air: no traction (issue 9 item 5); the robot then
+            # pivots about that wheel's point, its body rim dragging on the edge. It does not tip while
+            # its centre is over ground: its support polygon is the wheels and caster on ground plus
+            # the drop edge where the body's underside (15 mm clearance) rests on it, so the centre
+            # leaves it exactly when it goes over the drop (change_surface: fell)
+            if surf > 0 or terrain:  # on flat floor every wheel is on ground (a call costs ~40 ns)
+                ground_l, ground_r, _ = wheels_on_ground(st, ramps, cfg)
+                if not ground_l:
+                    sl = 0.0
+                if not ground_r:
+                    sr = 0.0
+            ds = 0.5 * (sl + sr)
+            dphi = (sr - sl) / WHEEL_TRACK
+            hm = st[S_H] + 0.5 * dphi
+            ch, sh = math.cos(hm), math.sin(hm)
+            mx, my = ds * ch, ds * sh
+            x0, y0 = st[S_U], st[S_V]
+            kt = 1.0
+            if terrain and surf == 0:  # mesh terrain: horizontal share of the distance driven
+                kt = travel_factor(cfg, x0, y0, ch, sh)
+                mx, my = mx * kt, my * kt
+            contact, approach, nx, ny, x1, y1 = resolve_xy(x0 + mx, y0 + my, segs, bounds[surf, 0],
+                                                           bounds[surf, 2], mx, my, index, 2 * surf)
+            if terrain and surf == 0:  # mesh terrain: steep rising ground is a wall (sim.terrain)
+                contact, approach, nx, ny, x1, y1 = resolve_terrain(cfg, x0, y0, x1, y1, ch, sh, contact,
+                                                                    approach, nx, ny)
+            st[S_U], st[S_V] = x1, y1
+            h = st[S_H] + dphi
+            st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
+            ddx, ddy = x1 - x0, y1 - y0
+            st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy) / kt
+            st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh) / kt
+            st[S_ODA] += math.degrees(dphi)
+            pressed = approach > 1e-12
+            if pressed and st[S_CONTACT] == 0:
+                # a new collision: the normal velocity stops over contact_decel_time (thesis 4.3)
+                st[S_COLL] += 1
+                a = approach / dt_s / cfg[C_DECEL]
+                c, s = math.cos(st[S_H]), math.sin(st[S_H])
+                st[S_IMPT] = cfg[C_DECEL]
+                st[S_IMPF] = a * (nx * c + ny * s)
+                st[S_IMPL] = a * (-nx * s + ny * c)
+            # a contact starts with a push into the obstacle and lasts while within the slop
+            st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
+            if surf == 0:  # on the floor only ramp entry can happen (change_surface's floor half)
+                leave_floor(st, ramps)
+            elif change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
+                fell = True
+                break
+            if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):
+                fell = True  # mesh terrain: centre of mass over the face of a drop
+                break
+        st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
+        st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
+        st[S_ACCF] = (st[S_VLIN] - v_before) / dt
+        c, s = _finish_tick(st, pose, segs, bounds, index, ramps, cfg, faults, noise[i, row], rec, i, presses,
+                            tick + 1)
+        if st[S_IMPT] > 0.0:
+            st[S_IMPT] -= dt  # the window spans at least one sample (it was shown just now)
+        over_top = False
+        surf = int(st[S_SURF])
+        if surf > 0:
+            for k in (1, 2):
+                if st[S_U] + c * CLIFF_F[k] - s * CLIFF_L[k] > ramps[surf - 1][R_LEN]:
+                    over_top = True
+        elif terrain:  # mesh terrain: a front cliff sensor over a drop (a hill's top edge, sim.referee)
+            over_top = rec[i]["cliffFrontLeft"] > 0 or rec[i]["cliffFrontRight"] > 0
+        judge_motion(st, ramps, over_top, fell, tick + 1, cfg)
+        if st[S_OUT] != RUNNING:
+            active[i] = False
+        else:
             running += 1
     return running
-
-
-@njit(cache=True)
-def advance_robot(states: np.ndarray, i: int, active: np.ndarray, left: np.ndarray, right: np.ndarray,
-                  phases: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
-                  ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, row: int,
-                  rec: np.ndarray, presses: np.ndarray, tick: int, pose: np.ndarray) -> bool:
-    """:func:`advance` for robot ``i`` alone, its world's arrays given (:func:`world_slices`); returns
-    whether it is still running. Robots are independent, so the robots of a batch may be advanced in
-    any order, e.g. one robot for many ticks before the next (``generator.controller._batch_loop``).
-    The arrays must be borrowed (:mod:`sim.borrow`) or owned by the caller's caller."""
-    st = states[i]
-    if st[S_OUT] != RUNNING:
-        active[i] = False
-        return False
-    nsub = int(cfg[C_SUB])
-    dt = cfg[C_DT]
-    dt_s = dt / nsub
-    vmax = cfg[C_VMAX] / 1000.0
-    terrain = has_terrain(cfg)
-    judge_phase(st, ramps, int(phases[i]), tick, cfg)
-    if st[S_OUT] != RUNNING:
-        active[i] = False
-        return False
-    target_l = max(-vmax, min(vmax, left[i] / 1000.0))
-    target_r = max(-vmax, min(vmax, right[i] / 1000.0))
-    v_before = st[S_VLIN]
-    fell = False
-    for _ in range(nsub):
-        surf = int(st[S_SURF])
-        vl, sl = wheel_travel(st[S_VL], target_l, cfg[C_ACC], dt_s)
-        vr, sr = wheel_travel(st[S_VR], target_r, cfg[C_ACC], dt_s)
-        st[S_VL], st[S_VR] = vl, vr
-        # a drive wheel over a drop spins in the air: no traction (issue 9 item 5); the robot then
-        # pivots about that wheel's point, its body rim dragging on the edge. It does not tip while
-        # its centre is over ground: its support polygon is the wheels and caster on ground plus
-        # the drop edge where the body's underside (15 mm clearance) rests on it, so the centre
-        # leaves it exactly when it goes over the drop (change_surface: fell)
-        if surf > 0 or terrain:  # on flat floor every wheel is on ground (a call costs ~40 ns)
-            ground_l, ground_r, _ = wheels_on_ground(st, ramps, cfg)
-            if not ground_l:
-                sl = 0.0
-            if not ground_r:
-                sr = 0.0
-        ds = 0.5 * (sl + sr)
-        dphi = (sr - sl) / WHEEL_TRACK
-        hm = st[S_H] + 0.5 * dphi
-        ch, sh = math.cos(hm), math.sin(hm)
-        mx, my = ds * ch, ds * sh
-        x0, y0 = st[S_U], st[S_V]
-        kt = 1.0
-        if terrain and surf == 0:  # mesh terrain: horizontal share of the distance driven
-            kt = travel_factor(cfg, x0, y0, ch, sh)
-            mx, my = mx * kt, my * kt
-        contact, approach, nx, ny, x1, y1 = resolve_xy(x0 + mx, y0 + my, segs, bounds[surf, 0],
-                                                       bounds[surf, 2], mx, my, index, 2 * surf)
-        if terrain and surf == 0:  # mesh terrain: steep rising ground is a wall (sim.terrain)
-            contact, approach, nx, ny, x1, y1 = resolve_terrain(cfg, x0, y0, x1, y1, ch, sh, contact,
-                                                                approach, nx, ny)
-        st[S_U], st[S_V] = x1, y1
-        h = st[S_H] + dphi
-        st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
-        ddx, ddy = x1 - x0, y1 - y0
-        st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy) / kt
-        st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh) / kt
-        st[S_ODA] += math.degrees(dphi)
-        pressed = approach > 1e-12
-        if pressed and st[S_CONTACT] == 0:
-            # a new collision: the normal velocity stops over contact_decel_time (thesis 4.3)
-            st[S_COLL] += 1
-            a = approach / dt_s / cfg[C_DECEL]
-            c, s = math.cos(st[S_H]), math.sin(st[S_H])
-            st[S_IMPT] = cfg[C_DECEL]
-            st[S_IMPF] = a * (nx * c + ny * s)
-            st[S_IMPL] = a * (-nx * s + ny * c)
-        # a contact starts with a push into the obstacle and lasts while within the slop
-        st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
-        if surf == 0:  # on the floor only ramp entry can happen (change_surface's floor half)
-            leave_floor(st, ramps)
-        elif change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
-            fell = True
-            break
-        if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):
-            fell = True  # mesh terrain: centre of mass over the face of a drop
-            break
-    st[S_VLIN] = 0.5 * (st[S_VL] + st[S_VR])
-    st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
-    st[S_ACCF] = (st[S_VLIN] - v_before) / dt
-    c, s = _finish_tick(st, pose, segs, bounds, index, ramps, cfg, faults, noise[i, row], rec, i, presses,
-                        tick + 1)
-    if st[S_IMPT] > 0.0:
-        st[S_IMPT] -= dt  # the window spans at least one sample (it was shown just now)
-    over_top = False
-    surf = int(st[S_SURF])
-    if surf > 0:
-        for k in (1, 2):
-            if st[S_U] + c * CLIFF_F[k] - s * CLIFF_L[k] > ramps[surf - 1][R_LEN]:
-                over_top = True
-    elif terrain:  # mesh terrain: a front cliff sensor over a drop (a hill's top edge, sim.referee)
-        over_top = rec[i]["cliffFrontLeft"] > 0 or rec[i]["cliffFrontRight"] > 0
-    judge_motion(st, ramps, over_top, fell, tick + 1, cfg)
-    if st[S_OUT] != RUNNING:
-        active[i] = False
-        return False
-    return True
 
 
 class Simulator:
