@@ -13,7 +13,8 @@
 ``--baseline DIR`` runs the same measurements again in a subprocess on another checkout (e.g. the code
 before an optimization), so both sets of figures come from the same load on a shared machine;
 ``--repeat N`` measures both N times, interleaved, and prints the best figure of each (on a loaded
-machine single runs of the same code differed by 15 %).
+machine single runs of the same code differed by 15 %); ``--concurrent`` runs the two side by side
+each time (two processes on the two cores), so a load change hits both alike.
 
 Run: ``python benchmarks/step_speed.py [--worlds 1000] [--baseline /path/to/old/checkout] [--repeat 3]``.
 Figures are printed, never asserted; compilation is excluded (warm-up runs first).
@@ -134,6 +135,8 @@ def main() -> int:
     ap.add_argument("--baseline", type=Path, help="another checkout to measure in the same run")
     ap.add_argument("--repeat", type=int, default=1,
                     help="measure this tree and the baseline this often, interleaved; print the best of each")
+    ap.add_argument("--concurrent", action="store_true",
+                    help="run this tree and the baseline side by side (two processes at once) each time")
     ap.add_argument("--json", action="store_true", help=argparse.SUPPRESS)  # the baseline's output
     args = ap.parse_args()
     if args.json:
@@ -142,20 +145,29 @@ def main() -> int:
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     mine: dict[str, Any] | None = None
     old: dict[str, Any] | None = None
-    for _ in range(args.repeat):  # interleaved, so both see the same load; the best of each kept
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--json", "--robots", str(args.robots),
+           "--time", str(args.time), "--worlds", str(args.worlds), "--cap", str(args.cap),
+           "--group", str(args.group), "--mission-time", str(args.mission_time)]
+
+    def start(tree: Path) -> subprocess.Popen[str]:
+        env = {**os.environ, "PYTHONPATH": str(tree.resolve())}
+        return subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                cwd=tree)
+
+    def result(proc: subprocess.Popen[str], label: str) -> dict[str, Any]:
+        out, err = proc.communicate()
+        if proc.returncode != 0:
+            raise SystemExit(f"{label} failed: {err.strip()[-500:]}")
+        return dict(json.loads(out.strip().splitlines()[-1]))
+
+    for _ in range(args.repeat):  # both see the same load; the best of each kept
+        if args.baseline and args.concurrent:  # this tree and the baseline at the same time
+            procs = start(REPO), start(args.baseline)
+            mine, old = best(mine, result(procs[0], "this tree")), best(old, result(procs[1], "baseline"))
+            continue
         mine = best(mine, figures(args))
         if args.baseline:
-            cmd = [sys.executable, str(Path(__file__).resolve()), "--json", "--robots", str(args.robots),
-                   "--time", str(args.time), "--worlds", str(args.worlds), "--cap", str(args.cap),
-                   "--group", str(args.group),
-                   "--mission-time", str(args.mission_time)]
-            env = {**os.environ, "PYTHONPATH": str(args.baseline.resolve())}
-            done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False,
-                                  cwd=args.baseline)
-            if done.returncode != 0:
-                print(f"baseline failed: {done.stderr.strip()[-500:]}")
-                return 1
-            old = best(old, json.loads(done.stdout.strip().splitlines()[-1]))
+            old = best(old, result(start(args.baseline), "baseline"))
     assert mine is not None
     report("this tree", mine, args)
     if old is not None:
