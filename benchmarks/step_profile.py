@@ -1,5 +1,15 @@
 """Where a robot-tick goes: ns per robot-tick of each piece of the simulator's step (issue 9, "Speed of
-the step"), timed on robot states recorded in a real closed-loop run.
+the step").
+
+First a whole closed-loop run as ``benchmarks/step_speed.py`` figure 1 makes it (``--robots`` NHC1
+robots or generated worlds, C controller in the simulator's loop, thesis faults, ``--time`` s), its
+process CPU split so the rows add up to the whole: building the simulator, the noise refills, the
+Python between kernel calls, and the loop kernel divided by the CPU's time-stamp counter between the
+C step and the sections of an instrumented copy of ``advance`` (``benchmarks/step_sections.py``;
+the run is checked state for state against the plain loop). The counter reads cost time of their own
+(their row): the instrumented run is slower than a plain one, the other rows are its share.
+
+Then each piece alone, timed on robot states recorded in a real closed-loop run:
 
 A batch of ``--robots`` NHC1 robots (C controller, thesis faults) runs to ``--at`` seconds; the running
 robots' states, inputs and wheel commands are the inputs every piece is then timed on, each piece
@@ -27,17 +37,134 @@ from typing import Any
 
 import numpy as np
 from numba import njit
+from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance
 
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
 from sim.contacts import ray_cast, resolve_xy, touch_scan
 from sim.controllers import create_controller
-from sim.engine import Simulator, advance, wheels_on_ground
+from sim.engine import NOISE_ROBOT_BLOCKS, Simulator, advance, wheels_on_ground
 from sim.kinematics import S_H, S_OUT, S_SURF, S_U, S_V, S_VL, change_surface, frame, wheel_travel
 from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WALL_SENSOR_RANGE
 from sim.sensors import CLIFF_F, CLIFF_L, F_BUMPR, WHEEL_F, WHEEL_L, drop_depth, sense
 from sim.world.builtin import load_world
+
+
+@njit
+def _timed_batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int, left: np.ndarray,
+                      right: np.ndarray, phases: np.ndarray, states: np.ndarray, active: np.ndarray,
+                      segs: np.ndarray, bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray,
+                      cfg: np.ndarray, worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray,
+                      noise: np.ndarray, row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int,
+                      pose: np.ndarray, row_step: int, ticks: int, split: np.ndarray) -> tuple[int, int, int]:
+    """generator.controller._batch_loop with the time-stamp counter read around its two parts:
+    ``split`` accumulates the counts of the C step, of ``advance`` (the instrumented copy,
+    benchmarks/step_sections.py) and, from ``split[2]`` on, that copy's sections."""
+    running = 0
+    for k in range(ticks):
+        c0 = _cycles()
+        step(cs, rec_p, mask_p, out_p, n)
+        c1 = _cycles()
+        running = timed_advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                                world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose,
+                                split[2:])
+        c2 = _cycles()
+        split[0] += c1 - c0
+        split[1] += c2 - c1
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
+
+
+def end_to_end(robots: int, duration: float, generated: bool) -> None:
+    """Where the CPU time of a whole closed-loop run goes (the way benchmarks/step_speed.py's figure 1
+    runs it: ``run_missions`` with the C controller in the simulator's loop), per robot-tick of the
+    robots still running: building the simulator, the noise refills (Python), the rest of the Python
+    between kernel calls, and the loop kernel's CPU time split between the C step and ``advance`` by
+    the time-stamp counter."""
+    from pathlib import Path
+
+    from generator.controller import _kernel_entries
+    from sim.faults import NoiseSource
+    from sim.kinematics import S_ENDT
+    from sim.world.generate import generate_world
+
+    world: Any = [generate_world(seed=s) for s in range(robots)] if generated else load_world("nhc1")
+    refill_cpu = [0.0]
+    plain_refill = NoiseSource.refill
+
+    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
+        t = time.process_time()
+        plain_refill(self, alive, blocks)
+        refill_cpu[0] += time.process_time() - t
+
+    for warm in (True, False):
+        refill_cpu[0] = 0.0
+        NoiseSource.refill = timed_refill  # type: ignore[method-assign]
+        try:
+            t0 = time.process_time()
+            sim = Simulator(world, seeds=list(range(robots)), faults="thesis",
+                            max_time=5.0 if warm else duration)
+            controller = create_controller("c", n=robots)
+            t1 = time.process_time()
+            setup_refill = refill_cpu[0]
+            split = np.zeros(3 + len(SECTIONS))
+            kernel_cpu = 0.0
+            # CController.step_closed_loop and Simulator.step_many, with the kernel timed
+            controller._bind(sim.inputs, sim.active)
+            batch, _ = _kernel_entries(Path(controller.library._name))
+            args = (batch, controller.instances.ctypes.data, sim.inputs.ctypes.data, sim.active.ctypes.data,
+                    controller.outputs.ctypes.data, robots, controller._left, controller._right,
+                    controller._phase)
+            while sim.running:
+                noise = sim.noise
+                row0 = noise.take(sim.active, max(1, NOISE_ROBOT_BLOCKS // max(1, sim.running)))
+                ticks = noise.size - row0
+                k0 = time.process_time()
+                done, running, _ = _timed_batch_loop(*args, sim.state, sim.active, *sim.world_arrays(),
+                                                     sim.fault_array, noise.block, row0, sim.inputs,
+                                                     sim.presses, sim.tick, sim._pose, 1, ticks, split)
+                kernel_cpu += time.process_time() - k0
+                noise.row = row0 + done
+                sim.tick += done
+                sim.running = running
+            total = time.process_time() - t0
+        finally:
+            NoiseSource.refill = plain_refill  # type: ignore[method-assign]
+    # the instrumented copy must be advance: the same batch through the toolkit's own loop
+    check = Simulator(world, seeds=list(range(robots)), faults="thesis", max_time=duration)
+    plain = create_controller("c", n=robots)
+    while check.running:
+        plain.step_closed_loop(check)
+    if not np.array_equal(check.state, sim.state):
+        raise SystemExit("benchmarks/step_sections.py no longer matches sim.engine.advance")
+    robot_ticks = int(sim.state[:, S_ENDT].sum())
+    ns = 1e9 / robot_ticks
+    refill = refill_cpu[0] - setup_refill
+    python = total - (t1 - t0) - refill - kernel_cpu
+    # cycles -> CPU seconds of the kernel; every section (and the C step's pair) less what an empty
+    # section costs (two counter reads), the reads themselves a row of their own, so the rows add up
+    overhead = cycles_overhead(100_000)
+    stepped = split[2 + len(SECTIONS)]
+    scale = kernel_cpu / (split[0] + split[1])
+    c_cycles = max(split[0] - overhead * stepped, 0.0)
+    sections = np.maximum(split[2:2 + len(SECTIONS)] - overhead * stepped, 0.0)
+    reads = split[0] + split[1] - c_cycles - sections.sum()
+    rows = [("whole run (CPU of the process)", total),
+            ("  building the simulator and controller (incl. first noise block)", t1 - t0),
+            ("  noise refills (Python: NoiseSource.refill, one kernel call)", refill),
+            ("  Python between kernel calls", python),
+            ("  loop kernel: C hc_step_batch (finished robots masked)", c_cycles * scale),
+            ("  loop kernel: advance", sections.sum() * scale)]
+    rows += [(f"    {name}", part * scale) for name, part in zip(SECTIONS, sections, strict=True)]
+    rows += [("  loop kernel: the profile's counter reads (absent from a plain run)", reads * scale)]
+    where = "generated worlds, one each" if generated else "NHC1"
+    print(f"end to end: {robots} robots ({where}), C, thesis faults, {duration:g} s: {robot_ticks} "
+          f"robot-ticks of running robots, {robot_ticks / total / 1e6:.2f} M robot-ticks/s per core; "
+          f"ns per robot-tick:")
+    for name, cpu in rows:
+        print(f"  {name:<70} {cpu * ns:8.1f}")
 
 
 @njit
@@ -210,7 +337,7 @@ def _time_referee(states: np.ndarray, phases: np.ndarray, ramps: np.ndarray, cfg
     for _ in range(reps):
         for i in range(states.shape[0]):
             row[:] = states[i]
-            judge_phase(row, int(phases[i]), tick, cfg)
+            judge_phase(row, ramps, int(phases[i]), tick, cfg)
             judge_motion(row, ramps, False, False, tick + 1, cfg)
             acc += row[S_OUT]
     return acc
@@ -267,10 +394,12 @@ def main() -> int:
     ap.add_argument("--robots", type=int, default=256)
     ap.add_argument("--at", type=float, default=120.0, help="simulated seconds before recording")
     ap.add_argument("--reps", type=int, default=400)
+    ap.add_argument("--time", type=float, default=300.0, help="simulated seconds of the end-to-end run")
     ap.add_argument("--generated", action="store_true",
                     help="each robot in its own generated world, one multi-world batch (only the whole "
                          "step, the C step and the noise are timed)")
     args = ap.parse_args()
+    end_to_end(args.robots, args.time, args.generated)
     sim, controller, keep = record(args.robots, args.at, args.generated)
     states = np.ascontiguousarray(sim.state[keep])
     n = states.shape[0]
@@ -316,7 +445,7 @@ def main() -> int:
     t0 = time.process_time()
     blocks = max(1, reps // 20)
     for _ in range(blocks):
-        sim.noise.refill()
+        sim.noise.refill(sim.active)
     rows.append(("noise block refill (Generator draws + IR range filter)",
                  (time.process_time() - t0) / (blocks * sim.n * sim.noise.block.shape[1]) * 1e9))
     if args.generated:  # the pieces below index one world's arrays
