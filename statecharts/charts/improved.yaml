@@ -27,7 +27,7 @@ statechart:
     comes back down along the fall line.
   preamble: |
     SEARCH_SPEED: int = 350  # mm/s, forward speed of the search's Drive [1, 500] (thesis 3.2.4: DRIVE_SPEED 40)
-    CLIMB_SPEED: int = 100  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40)
+    CLIMB_SPEED: int = 150  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40; above 100 it needs TOP_BACKUP)
     TURN_SPEED: int = 150  # mm/s per wheel, turning in place in the search [1, 500] (thesis charts: 50)
     CLIMB_TURN_SPEED: int = 50  # mm/s per wheel, turning on the ramp: slow, the wheels' 0.5 m/s2 braking overshoots a 150 mm/s turn by ~10 deg [1, 500]
     N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
@@ -62,6 +62,7 @@ statechart:
     FOLLOW_INNER: int = 100  # mm/s, inner wheel while veering toward or away from the wall [-500, 500]
     FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
+    FOLLOW_MARK: bool = True  # mark the grid cell by cell along the wall-following track (false: the grid learns only the bumps there)
     FOLLOW_BUMP_TURN: int = 45  # deg turned CCW after a bump while following [1, 179]
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
     AVOID_GROW: int = 0  # mm added to the avoid drive for each avoidance that follows another within AVOID_CLEAR, which also keeps the side (0: thesis) [0, 1000]
@@ -72,6 +73,7 @@ statechart:
     DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
     TILT_HOLD: bool = True  # no wall-signal turn while tilted samples are being counted (false: turn at once, thesis)
     STALL_TICKS: int = 200  # ticks of a back-up without odometry change that end it (0: thesis, back up until the distance) [0, 1000]
+    TOP_BACKUP: int = 40  # mm backed up from the top edge before Turn Down (0: turn at once, thesis 3.3.3) [0, 1000]
     DOWN_SETTLE: int = 40  # ticks of Drive Down before the tilt may end it (the wheels' start) [0, 1000]
     x: float = 0.0  # cells, dead-reckoned position (thesis 3.1)
     y: float = 0.0  # cells
@@ -108,6 +110,8 @@ statechart:
     dy2: float = 0.0  # cells
     stall: int = 0  # ticks of the current back-up without a change of netDistance
     last_d: int = 0  # mm, netDistance at the last tick of the current back-up
+    px: float = 0.0  # cells, position of the last grid cell marked while following a wall
+    py: float = 0.0  # cells
   root state:
     name: Controller
     initial: Paused
@@ -276,6 +280,8 @@ statechart:
                       d0 = netDistance
                       f0 = netDistance
                       follow_next = False
+                      px = x
+                      py = y
                       tilt = 0
                   # thesis 3.2.4: a wall, marked; the new heading chosen on the grid (3.2.1, 3.2.2).
                   # change TILT_HOLD: not while tilted samples are being counted - the foot of a board
@@ -429,7 +435,10 @@ statechart:
                     priority: 1
                   - target: Follow Away
                     guard: wallSignal > FOLLOW_NEAR
-                  # every tick: integrate the curved track, count tilted samples
+                  # every tick: integrate the curved track, count tilted samples; change FOLLOW_MARK: visit
+                  # each grid cell the track enters (mark_track over 1 mm from its centre visits exactly it), so the
+                  # grid knows what the follow covered (before, only its bumps were marked, and the least-visited
+                  # heading of thesis 3.2.2 led back along the walls already followed)
                   - guard: not play and hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -437,6 +446,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       d0 = netDistance
                       tilt = tilt + 1
+                      if FOLLOW_MARK and (math.floor(x + GRID_CELLS * 0.5) != math.floor(px + GRID_CELLS * 0.5) or math.floor(y + GRID_CELLS * 0.5) != math.floor(py + GRID_CELLS * 0.5)):
+                          mark_track(math.floor(x + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, math.floor(y + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, 0.0, 1.0)
+                          px = x
+                          py = y
                   - guard: not play and not hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -444,6 +457,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       d0 = netDistance
                       tilt = 0
+                      if FOLLOW_MARK and (math.floor(x + GRID_CELLS * 0.5) != math.floor(px + GRID_CELLS * 0.5) or math.floor(y + GRID_CELLS * 0.5) != math.floor(py + GRID_CELLS * 0.5)):
+                          mark_track(math.floor(x + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, math.floor(y + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, 0.0, 1.0)
+                          px = x
+                          py = y
               - name: Follow Toward
                 on entry: |
                   leftWheelSpeed = FOLLOW_SPEED
@@ -502,7 +519,10 @@ statechart:
                   - target: Follow Straight
                     guard: wallSignal >= FOLLOW_FAR
                     priority: 1
-                  # every tick: integrate the curved track, count tilted samples
+                  # every tick: integrate the curved track, count tilted samples; change FOLLOW_MARK: visit
+                  # each grid cell the track enters (mark_track over 1 mm from its centre visits exactly it), so the
+                  # grid knows what the follow covered (before, only its bumps were marked, and the least-visited
+                  # heading of thesis 3.2.2 led back along the walls already followed)
                   - guard: not play and hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -510,6 +530,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       d0 = netDistance
                       tilt = tilt + 1
+                      if FOLLOW_MARK and (math.floor(x + GRID_CELLS * 0.5) != math.floor(px + GRID_CELLS * 0.5) or math.floor(y + GRID_CELLS * 0.5) != math.floor(py + GRID_CELLS * 0.5)):
+                          mark_track(math.floor(x + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, math.floor(y + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, 0.0, 1.0)
+                          px = x
+                          py = y
                   - guard: not play and not hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -517,6 +541,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       d0 = netDistance
                       tilt = 0
+                      if FOLLOW_MARK and (math.floor(x + GRID_CELLS * 0.5) != math.floor(px + GRID_CELLS * 0.5) or math.floor(y + GRID_CELLS * 0.5) != math.floor(py + GRID_CELLS * 0.5)):
+                          mark_track(math.floor(x + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, math.floor(y + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, 0.0, 1.0)
+                          px = x
+                          py = y
               - name: Follow Away
                 on entry: |
                   leftWheelSpeed = FOLLOW_INNER
@@ -575,7 +603,10 @@ statechart:
                   - target: Follow Straight
                     guard: wallSignal <= FOLLOW_NEAR
                     priority: 1
-                  # every tick: integrate the curved track, count tilted samples
+                  # every tick: integrate the curved track, count tilted samples; change FOLLOW_MARK: visit
+                  # each grid cell the track enters (mark_track over 1 mm from its centre visits exactly it), so the
+                  # grid knows what the follow covered (before, only its bumps were marked, and the least-visited
+                  # heading of thesis 3.2.2 led back along the walls already followed)
                   - guard: not play and hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -583,6 +614,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       d0 = netDistance
                       tilt = tilt + 1
+                      if FOLLOW_MARK and (math.floor(x + GRID_CELLS * 0.5) != math.floor(px + GRID_CELLS * 0.5) or math.floor(y + GRID_CELLS * 0.5) != math.floor(py + GRID_CELLS * 0.5)):
+                          mark_track(math.floor(x + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, math.floor(y + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, 0.0, 1.0)
+                          px = x
+                          py = y
                   - guard: not play and not hill_detected(accelX, accelY)
                     priority: -1
                     action: |
@@ -590,6 +625,10 @@ statechart:
                       y = advance_y(y, wrap180(netAngle), abs(netDistance - d0))
                       d0 = netDistance
                       tilt = 0
+                      if FOLLOW_MARK and (math.floor(x + GRID_CELLS * 0.5) != math.floor(px + GRID_CELLS * 0.5) or math.floor(y + GRID_CELLS * 0.5) != math.floor(py + GRID_CELLS * 0.5)):
+                          mark_track(math.floor(x + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, math.floor(y + GRID_CELLS * 0.5) + 0.5 - GRID_CELLS * 0.5, 0.0, 1.0)
+                          px = x
+                          py = y
               - name: Follow Backup
                 # a bump while following: back up, then turn away from the wall ahead
                 on entry: |
@@ -704,15 +743,26 @@ statechart:
                           avoid_turn = EDGE_TURN
                           avoid_drive = EDGE_DRIVE
                           prefer = 1
-                  # thesis 3.3.3: a front cliff sensor is the top edge; down is the way it came
+                  # thesis 3.3.3: a front cliff sensor is the top edge; down is the way it came.
+                  # change TOP_BACKUP: back up first - the wheels (12 cm out) sweep a 12 cm circle in the
+                  # turn, and at CLIMB_SPEED v the robot stops v^2/(2 * 0.5 m/s2) past the sensor's 15 cm
                   - target: Turn Down
-                    guard: cliffFrontLeft or cliffFrontRight
+                    guard: (cliffFrontLeft or cliffFrontRight) and TOP_BACKUP == 0
                     priority: 4
                     action: |
                       down_angle = wrap180(up_angle + 180.0)
                       turn_sign = turn_direction(down_angle, netAngle)
                       prefer = 0
                       esc = 0
+                  - target: Top Backup
+                    guard: (cliffFrontLeft or cliffFrontRight) and TOP_BACKUP > 0
+                    priority: 4
+                    action: |
+                      down_angle = wrap180(up_angle + 180.0)
+                      turn_sign = turn_direction(down_angle, netAngle)
+                      prefer = 0
+                      esc = 0
+                      d0 = netDistance
                   # thesis 3.3.3: an obstacle on the ramp, avoided away from the bumped side - or the
                   # way an edge met earlier says (change AVOID_CLIFFS)
                   # change GIVE_UP: bumped GIVE_UP times on the way up - a dead end (its high end against a
@@ -830,6 +880,24 @@ statechart:
                   - target: Turn Up
                     guard: abs(netDistance - d0) >= avoid_drive
                     action: turn_sign = turn_direction(up_angle, netAngle)
+              - name: Top Backup
+                # change TOP_BACKUP: away from the top edge before turning down
+                on entry: |
+                  leftWheelSpeed = -CLIMB_TURN_SPEED
+                  rightWheelSpeed = -CLIMB_TURN_SPEED
+                  stall = 0
+                  last_d = netDistance
+                transitions:
+                  - target: Turn Down
+                    guard: abs(netDistance - d0) >= TOP_BACKUP or (STALL_TICKS > 0 and stall >= STALL_TICKS)
+                  - guard: not play and netDistance == last_d
+                    priority: -1
+                    action: stall = stall + 1
+                  - guard: not play and netDistance != last_d
+                    priority: -1
+                    action: |
+                      stall = 0
+                      last_d = netDistance
               - name: Turn Down
                 # thesis 3.3.3 Turn Down, the shorter way
                 on entry: |

@@ -1,0 +1,15 @@
+# Issue 11 final evaluation, improved controller: the same 200 fresh held-out worlds, seeds, faults, jitter
+# and cap as holdout9-thesis.yaml (family mixed seeds 9001-9200, never used or looked at in design).
+name: holdout9-improved
+description: "Issue 11 final held-out evaluation: improved controller, mixed worlds 9001-9200"
+controller:
+  kind: c
+  chart: ../../../statecharts/charts/improved.yaml
+worlds: [{generate: {seeds: [9001, 9201], family: mixed}}]
+seeds: 1
+faults: thesis
+start_jitter:
+  position_sd: 0.05     # m
+  heading_sd_deg: 10.0
+max_time: 3600          # s
+batch: 10
