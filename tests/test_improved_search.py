@@ -95,3 +95,23 @@ def test_top_backup_zero_turns_down_at_once() -> None:
     b = Bench(TOP_BACKUP="0")
     climb_to_drive_up(b)
     assert b.tick(cliffFrontLeft=1, **TILT) == "Turn Down"
+
+
+def wall_then_turn(b: Bench) -> str:
+    """Drive -> a wall -> Test for Hill -> close: the state it leads to (Turn or Follow Away); after a
+    Turn, turned to the grid's heading and back in Drive."""
+    assert b.tick(wall=1, wallSignal=0) == "Test for Hill"
+    state = b.tick(wallSignal=900)
+    if state == "Turn":
+        assert b.tick(netAngle=round(float(b.ctx["target"])), wall=0, wallSignal=0) == "Drive"
+    return state
+
+
+@pytest.mark.parametrize("every", [1, 2, 3])
+def test_follow_every_follows_a_wall_after_that_many_grid_turns(every: int) -> None:
+    b = Bench(FOLLOW_EVERY=str(every))
+    b.tick(netDistance=700)
+    # the first wall is always turned from (no grid turn yet), then FOLLOW_EVERY grid turns
+    states = [wall_then_turn(b) for _ in range(every + 1)]
+    assert states == ["Turn"] * every + ["Follow Away"]
+    assert b.ctx["grid_turns"] == 0

@@ -56,12 +56,13 @@ statechart:
     AVOID_TURN: int = 60  # deg turned away from an obstacle [1, 179] (thesis 3.3.2)
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
-    WALL_FOLLOW: bool = True  # every second wall is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
+    WALL_FOLLOW: bool = True  # a wall met after FOLLOW_EVERY grid turns is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
     FOLLOW_DISTANCE: int = 8000  # mm followed along a wall before the grid chooses again [1, 100000]
     FOLLOW_SPEED: int = 250  # mm/s, outer wheel while following [1, 500]
     FOLLOW_INNER: int = 100  # mm/s, inner wheel while veering toward or away from the wall [-500, 500]
     FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
+    FOLLOW_EVERY: int = 1  # grid turns (straight legs chosen on the grid) between two wall follows (1: the first round's chart - after a follow, the next wall met is followed again) [1, 1000]
     FOLLOW_MARK: bool = True  # mark the grid cell by cell along the wall-following track (false: the grid learns only the bumps there)
     FOLLOW_BUMP_TURN: int = 45  # deg turned CCW after a bump while following [1, 179]
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
@@ -99,7 +100,8 @@ statechart:
     rebump: int = 0  # bumps in a row after drives of under 50 mm (pinned in a corner)
     backup: int = 25  # mm of the current Bump Backup
     f0: int = 0  # mm, netDistance where the current wall follow began
-    follow_next: bool = False  # the next wall is followed (set after a grid turn)
+    follow_next: bool = False  # the next wall is followed (set after FOLLOW_EVERY grid turns)
+    grid_turns: int = 0  # grid turns since the last wall follow began
     esc: int = 0  # avoidances in a row without AVOID_CLEAR of clear driving between (at most 5)
     climb_bumps: int = 0  # bumps on the way up since the last AVOID_CLEAR of clear Drive Up
     retreat: bool = False  # the current descent leaves a dead end (back to the search, not Done)
@@ -267,7 +269,7 @@ statechart:
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
-                  # change WALL_FOLLOW: every second wall is followed (it leads through doorways and
+                  # change WALL_FOLLOW: a wall met after FOLLOW_EVERY grid turns is followed (it leads through doorways and
                   # round the ramp to its foot, where the grid's straight legs rarely arrive)
                   - target: Follow Away
                     guard: WALL_FOLLOW and follow_next and wallSignal >= WALL_THRESHOLD and (not TILT_HOLD or tilt == 0)
@@ -280,6 +282,7 @@ statechart:
                       d0 = netDistance
                       f0 = netDistance
                       follow_next = False
+                      grid_turns = 0
                       px = x
                       py = y
                       tilt = 0
@@ -326,7 +329,8 @@ statechart:
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
-                      follow_next = True
+                      grid_turns = min(grid_turns + 1, 1000)
+                      follow_next = grid_turns >= FOLLOW_EVERY
               - name: Bump Backup
                 # thesis 3.2.4: back up a bit
                 on entry: |
