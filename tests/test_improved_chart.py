@@ -8,9 +8,9 @@
   atan2(accelY, accelX) and REALIGN keeps it there. Measured: median Drive Up error 4.31 deg at the
   second round's CLIMB_SPEED 150 mm/s (2.01 deg with CLIMB_SPEED=100, the first round's 1.95 deg; the
   bound below was 3 deg then and is 5 deg now; why the faster climb doubles it was not traced), 17 of 20
-  successes at either speed (2 false_hill: the wall sensor turned the robot away at the foot and the eighth tilted
-  sample came as it left the board; docs/improved.md); the thesis chart on the same starts: 4.35 deg,
-  17 of 20 (issue 9 asks for 12 deg).
+  successes at either speed (2 false_hill: the wall sensor turned the robot away at the foot and the
+  eighth tilted sample came as it left the board; docs/improved.md); the thesis chart on the same
+  starts: 4.35 deg, 17 of 20 (issue 9 asks for 12 deg).
 """
 
 from __future__ import annotations
