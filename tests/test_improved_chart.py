@@ -7,10 +7,15 @@
   off it (the poses of tests/test_sim_climb_heading.py), the Aim state faces the fall line from
   atan2(accelY, accelX) and REALIGN keeps it there. Measured: median Drive Up error 4.31 deg at the
   second round's CLIMB_SPEED 150 mm/s (2.01 deg with CLIMB_SPEED=100, the first round's 1.95 deg; the
-  bound below was 3 deg then and is 5 deg now; why the faster climb doubles it was not traced), 17 of 20
+  bound below was 3 deg then and is 5 deg now), 17 of 20
   successes at either speed (2 false_hill: the wall sensor turned the robot away at the foot and the
   eighth tilted sample came as it left the board; docs/improved.md); the thesis chart on the same
-  starts: 4.35 deg, 17 of 20 (issue 9 asks for 12 deg).
+  starts: 4.35 deg, 17 of 20 (issue 9 asks for 12 deg). Why 150 mm/s doubles the error (traced, clean
+  sensors give the same 1.99 vs 4.37 deg, so it is not noise): Turn Up ends with the wheels at +-50
+  mm/s and Drive Up asks both for CLIMB_SPEED; under the 0.5 m/s2 wheel limit the reversing wheel
+  arrives later, so the robot keeps turning by about (0.2 (V - 50) + 10) mm / 258 mm of wheel track:
+  4.4 deg at 100 mm/s, 6.7 deg at 150 (measured heading range over the first Drive Up stretch 4.9 and
+  7.3 deg; median |accelY| 0.0068 vs 0.0146 g). A stop between Turn Up and Drive Up would remove it.
 """
 
 from __future__ import annotations
