@@ -13,8 +13,8 @@
   starts: 4.35 deg, 17 of 20 (issue 9 asks for 12 deg). Why 150 mm/s doubles the error (traced, clean
   sensors give the same 1.99 vs 4.37 deg, so it is not noise): Turn Up ends with the wheels at +-50
   mm/s and Drive Up asks both for CLIMB_SPEED; under the 0.5 m/s2 wheel limit the reversing wheel
-  arrives later, so the robot keeps turning by about (0.2 (V - 50) + 10) mm / 258 mm of wheel track:
-  4.4 deg at 100 mm/s, 6.7 deg at 150 (measured heading range over the first Drive Up stretch 4.9 and
+  arrives later, so the robot keeps turning by about (0.2 (V - 50) + 10) mm / 240 mm of wheel track:
+  4.8 deg at 100 mm/s, 7.2 deg at 150 (measured heading range over the first Drive Up stretch 4.9 and
   7.3 deg; median |accelY| 0.0068 vs 0.0146 g). A stop between Turn Up and Drive Up would remove it.
 """
 
