@@ -453,18 +453,7 @@ def body_plane(cfg: np.ndarray, px: float, py: float, c: float, s: float) -> tup
 
 
 @njit(cache=True)
-def rim_contacts(cfg: np.ndarray, px: float, py: float, c: float, s: float, reach: float) -> tuple[
-        int, float, float]:
-    """Rim points at ``reach`` from (px, py), heading (c, s), touching a wall (:func:`_rim_hit`) with the
-    body plane of that pose: their number and the sum of their directions."""
-    if not near_steep(cfg, px, py, reach):
-        return 0, 0.0, 0.0
-    zc, gxc, gyc = body_plane(cfg, px, py, c, s)
-    return _rim_touch(cfg, px, py, reach, zc, gxc, gyc)
-
-
-@njit(cache=True)
-def _rim_touch(cfg: np.ndarray, px: float, py: float, reach: float, zc: float, gxc: float,
+def rim_contacts(cfg: np.ndarray, px: float, py: float, reach: float, zc: float, gxc: float,
                gyc: float) -> tuple[int, float, float]:
     """Rim points at ``reach`` from (px, py) touching a wall with the body plane of height ``zc`` at
     (px, py) and gradient (gxc, gyc): their number and the sum of their directions."""
@@ -498,9 +487,9 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     z0, gx0, gy0 = body_plane(cfg, x0, y0, c, s)
     mx, my = x1 - x0, y1 - y0
     dz1 = gx0 * mx + gy0 * my  # the plane's height at the end of the move, relative to its start
-    count, sx, sy = _rim_touch(cfg, x1, y1, BODY_RADIUS, z0 + dz1, gx0, gy0)
+    count, sx, sy = rim_contacts(cfg, x1, y1, BODY_RADIUS, z0 + dz1, gx0, gy0)
     if count == 0:
-        near = _rim_touch(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP, z0 + dz1, gx0, gy0)[0]
+        near = rim_contacts(cfg, x1, y1, BODY_RADIUS + CONTACT_SLOP, z0 + dz1, gx0, gy0)[0]
         return contact or near > 0, approach, nx, ny, x1, y1
     norm = math.sqrt(sx * sx + sy * sy)
     if norm < 1e-9:  # contacts all round: push back against the motion
@@ -517,7 +506,7 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     lo, hi = 0.0, 1.0
     for _ in range(8):
         mid = 0.5 * (lo + hi)
-        if _rim_touch(cfg, x0 + mid * mx, y0 + mid * my, BODY_RADIUS, z0 + mid * dz1, gx0, gy0)[0] > 0:
+        if rim_contacts(cfg, x0 + mid * mx, y0 + mid * my, BODY_RADIUS, z0 + mid * dz1, gx0, gy0)[0] > 0:
             hi = mid
         else:
             lo = mid
@@ -532,8 +521,8 @@ def resolve_terrain(cfg: np.ndarray, x0: float, y0: float, x1: float, y1: float,
     # (cybersim-terrain-thesis seeds 19, 22)
     zp = z0 + gx0 * (px - x0) + gy0 * (py - y0)
     zq = z0 + gx0 * (qx - x0) + gy0 * (qy - y0)
-    if lo == 0.0 and _rim_touch(cfg, px, py, BODY_RADIUS, zp, gx0, gy0)[0] > 0 or \
-            _rim_touch(cfg, qx, qy, BODY_RADIUS, zq, gx0, gy0)[0] == 0:
+    if lo == 0.0 and rim_contacts(cfg, px, py, BODY_RADIUS, zp, gx0, gy0)[0] > 0 or \
+            rim_contacts(cfg, qx, qy, BODY_RADIUS, zq, gx0, gy0)[0] == 0:
         px, py = qx, qy
     if -along > approach:
         approach, nx, ny = -along, tnx, tny

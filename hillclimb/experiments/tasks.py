@@ -105,31 +105,35 @@ def sim_of(task: MissionTask) -> tuple[Any, Any]:
 
 def run_missions_of(task: MissionTask, *, record: bool = False) -> list[Any]:
     """Run the task's seeds in one batch; returns the simulator's ``MissionResult`` list."""
+    return run_batch_of((task,), record=record)
+
+
+def run_batch_of(tasks: tuple[MissionTask, ...], *, record: bool = False) -> list[Any]:
+    """Run the seeds of ``tasks`` (which differ at most in world and seeds, :func:`group_tasks`) as one
+    batch, each robot in its task's world; returns the ``MissionResult`` list in task, then seed order."""
     from sim.controllers import create_controller
     from sim.mission import run_missions
 
-    world = load_task_world(task.world)
-    config, profile = sim_of(task)
+    first = tasks[0]
+    worlds: list[Any] = []
+    poses: list[Any] = []
+    seeds: list[int] = []
+    for task in tasks:
+        world = load_task_world(task.world)
+        worlds += [world] * len(task.seeds)
+        poses += _start_poses(task, world) or [world.start] * len(task.seeds)
+        seeds += task.seeds
+    config, profile = sim_of(first)
     controller = create_controller(
-        task.controller,
-        n=len(task.seeds),
-        chart=None if task.chart is None else Path(task.chart),
-        params=controller_params(task.setting),
-        contracts=task.contracts,
+        first.controller,
+        n=len(seeds),
+        chart=None if first.chart is None else Path(first.chart),
+        params=controller_params(first.setting),
+        contracts=first.contracts,
         seed=0,
     )
-    return list(
-        run_missions(
-            world,
-            controller,
-            seeds=list(task.seeds),
-            config=config,
-            faults=profile,
-            max_time=task.max_time,
-            start_poses=_start_poses(task, world),
-            record=record,
-        )
-    )
+    return list(run_missions(worlds, controller, seeds=seeds, config=config, faults=profile,
+                             max_time=first.max_time, start_poses=poses, record=record))
 
 
 @lru_cache(maxsize=1)
@@ -195,30 +199,8 @@ def run_task_group(tasks: tuple[MissionTask, ...]) -> list[dict[str, Any]]:
     an ``error`` run is run again task by task: its rows are then exactly those of ungrouped tasks."""
     if len(tasks) == 1:
         return run_task(tasks[0])
-    from sim.controllers import create_controller
-    from sim.mission import run_missions
-
     t0 = time.perf_counter()
-    first = tasks[0]
-    worlds: list[Any] = []
-    poses: list[Any] = []
-    seeds: list[int] = []
-    for task in tasks:
-        world = load_task_world(task.world)
-        worlds += [world] * len(task.seeds)
-        poses += _start_poses(task, world) or [world.start] * len(task.seeds)
-        seeds += task.seeds
-    config, profile = sim_of(first)
-    controller = create_controller(
-        first.controller,
-        n=len(seeds),
-        chart=None if first.chart is None else Path(first.chart),
-        params=controller_params(first.setting),
-        contracts=first.contracts,
-        seed=0,
-    )
-    results = run_missions(worlds, controller, seeds=seeds, config=config, faults=profile,
-                           max_time=first.max_time, start_poses=poses)
+    results = run_batch_of(tasks)
     if any(r.outcome == "error" for r in results):
         return [row for task in tasks for row in run_task(task)]
     per_run = (time.perf_counter() - t0) / len(results)
