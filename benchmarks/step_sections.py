@@ -58,7 +58,7 @@ from sim.referee import RUNNING, judge_motion, judge_phase
 from sim.robot import WHEEL_TRACK
 from sim.scene import R_LEN
 from sim.sensors import CLIFF_F, CLIFF_L, sense
-from sim.terrain import has_terrain, over_drop, resolve_terrain, terrain_frame, travel_factor
+from sim.terrain import has_terrain, over_drop, resolve_terrain, terrain_frame, travel_factor, wheel_grip
 
 #: the sections ``split[0:6]`` of :func:`timed_advance` count (``split[6]``: robot-ticks)
 SECTIONS = ("referee: controller phase (judge_phase)",
@@ -152,6 +152,8 @@ def timed_advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, righ
                     sl = 0.0
                 if not ground_r:
                     sr = 0.0
+                if terrain and surf == 0:  # mesh terrain: nor up ground past the traction limit
+                    sl, sr = wheel_grip(cfg, st[S_U], st[S_V], st[S_H], sl, sr)
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
