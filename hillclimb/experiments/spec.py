@@ -13,6 +13,7 @@ import itertools
 import json
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -120,8 +121,10 @@ class ExperimentSpec:
         model = load_chart(Path(self.chart) if self.chart is not None else DEFAULT_CHART)
         return hashlib.sha256(to_sismic_yaml(model).encode("utf-8")).hexdigest()
 
-    @property
+    @cached_property
     def hash(self) -> str:
+        """Of :meth:`identity`; computed once per spec (a sweep asks for it per task, and the chart
+        digest parses the whole chart: 1 600 tasks spent minutes there before any run started)."""
         text = json.dumps(self.identity(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
