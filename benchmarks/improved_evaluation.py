@@ -7,6 +7,9 @@ the world's physical limit (``hillclimb worlds limit``), per spec and setting of
 
 The limit is computed per world (generated worlds are regenerated from their seed and family), so the
 ratio column is the median over successful runs of mission time / that world's limit.
+
+``--clearance`` adds a second table: success by the hill's ramp clearance (``hillclimb worlds limit``:
+how much wider than the robot the narrowest way up between the boxes on the ramp is), in bands.
 """
 
 from __future__ import annotations
@@ -21,24 +24,51 @@ from functools import cache
 from hillclimb.experiments.statistics import wilson_interval
 from sim.world.builtin import load_world
 from sim.world.generate import generate_world
-from sim.world.limits import physical_limit
+from sim.world.limits import physical_limit, ramp_clearance
+from sim.world.model import World
+
+#: clearance bands of the second table (m): [low, high)
+BANDS = ((0.0, 0.03), (0.03, 0.07), (0.07, 0.2), (0.2, 1.0))
+
+
+@cache
+def world_of(label: str) -> World:
+    """The world of a row label: a built-in name or ``generated:SEED{params}``."""
+    if label.startswith("generated:"):
+        seed_text, _, params = label[len("generated:"):].partition("{")
+        return generate_world(seed=int(seed_text), **(json.loads("{" + params) if params else {}))
+    return load_world(label)
 
 
 @cache
 def limit_seconds(label: str) -> float:
-    """Physical limit (s) of a world row label: a built-in name or ``generated:SEED{params}``."""
-    if label.startswith("generated:"):
-        seed_text, _, params = label[len("generated:"):].partition("{")
-        world = generate_world(seed=int(seed_text), **(json.loads("{" + params) if params else {}))
-    else:
-        world = load_world(label)
-    return physical_limit(world).seconds
+    """Physical limit (s) of a world row label."""
+    return physical_limit(world_of(label)).seconds
+
+
+@cache
+def clearance_of(label: str) -> float:
+    return ramp_clearance(world_of(label))
+
+
+def clearance_table(groups: dict[tuple[str, str], list[tuple[str, str, float]]]) -> None:
+    labels = [f"{100 * lo:.0f}-{100 * hi:.0f} cm" if hi < 1 else "no narrowing" for lo, hi in BANDS]
+    print("\nsuccess by ramp clearance (margin on the robot's radius; 20 cm: nothing on the ramp narrows it)")
+    print(f"{'spec':20s} {'setting':38s} " + " ".join(f"{t:>16s}" for t in labels))
+    for (spec, setting), runs in groups.items():
+        cells = []
+        for lo, hi in BANDS:
+            band = [o for w, o, _ in runs if lo <= clearance_of(w) < hi]
+            wins = sum(1 for o in band if o == "success")
+            cells.append(f"{wins:>7d} / {len(band):<4d}" + (f"{wins / len(band):4.0%}" if band else "    "))
+        print(f"{spec:20s} {setting or '(default)':38s} " + " ".join(f"{c:>16s}" for c in cells))
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("database")
     parser.add_argument("--no-limit", action="store_true", help="skip the physical-limit column")
+    parser.add_argument("--clearance", action="store_true", help="add success by the hill's ramp clearance")
     args = parser.parse_args()
     db = sqlite3.connect(args.database)
     rows = db.execute("SELECT spec_name, setting_key, world, outcome, mission_time FROM runs "
@@ -59,6 +89,8 @@ def main() -> None:
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
         print(f"{spec:20s} {setting or '(default)':38s} {n:4d} {len(wins) / n:8.1%} "
               f"{f'{lo:.1%}-{hi:.1%}':>14s} {median:9.0f} {ratio:8.1f}  {outcomes}")
+    if args.clearance:
+        clearance_table(groups)
 
 
 if __name__ == "__main__":

@@ -425,22 +425,25 @@ def worlds_limit(
     as_json: Annotated[bool, typer.Option("--json", help="Print the limits as JSON.")] = False,
 ) -> None:
     """The physical limit of each world's mission: shortest floor path to the ramp's foot, up the fall
-    line to the top edge and back down, at 500 mm/s (a lower bound for any controller's mission time)."""
+    line to the top edge and back down, at 500 mm/s (a lower bound for any controller's mission time);
+    and the ramp's clearance: how much wider than the robot the narrowest way up between the boxes on
+    it is (margin on the disc's radius, up to 20 cm)."""
     from sim.world.builtin import load_world
-    from sim.world.limits import physical_limit
+    from sim.world.limits import physical_limit, ramp_clearance
 
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name in worlds:
-        limit = physical_limit(load_world(name))
-        rows.append({"world": name, **limit.to_dict()})
+        world = load_world(name)
+        limit = physical_limit(world)
+        rows.append({"world": name, **limit.to_dict(), "ramp_clearance_m": ramp_clearance(world)})
     if as_json:
         typer.echo(json.dumps(rows, indent=1))
         return
-    typer.echo(f"{'world':32s} {'floor path':>11s} {'ramp up+down':>13s} {'limit':>8s}")
+    typer.echo(f"{'world':32s} {'floor path':>11s} {'ramp up+down':>13s} {'limit':>8s} {'clearance':>10s}")
     for row in rows:
         typer.echo(
             f"{row['world']:32s} {row['floor_path_m']:9.2f} m {row['ramp_run_m']:11.2f} m "
-            f"{row['seconds']:6.1f} s"
+            f"{row['seconds']:6.1f} s {100 * row['ramp_clearance_m']:7.0f} cm"
         )
 
 

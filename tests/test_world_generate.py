@@ -88,3 +88,31 @@ def test_reachability_detects_enclosed_start() -> None:
     assert reaches_ramp_foot(world)
     assert not reaches_ramp_foot(replace(world, solids=world.solids + tuple(fence)))
     assert not reaches_ramp_foot(replace(world, boxes=(), start=StartPose(x, y, 0.0)))
+
+
+@pytest.mark.parametrize("margin", [0.0, 0.05, 0.12])
+def test_ramp_clearance_measures_the_gap_beside_a_box(margin: float) -> None:
+    """A box flush with one side edge of the hill leaves one way up, ``2 R + 2 margin`` wide: the
+    clearance is that margin, to the 2 cm grid (and 1 cm steps) of the measurement."""
+    from dataclasses import replace
+
+    from scipy.spatial.transform import Rotation
+
+    from sim.world.limits import ramp_clearance
+    from sim.world.model import Box
+
+    world = generate_world(seed=3)
+    world = replace(world, boxes=tuple(b for b in world.boxes if b.role != "block"))
+    board = next(b for b in world.boxes if b.role == "ramp")
+    face = world.hill()
+    assert face is not None
+    assert ramp_clearance(world) == 0.2  # a bare board is wide: the most the measurement reports
+    gap = 2 * ROBOT_RADIUS + 2 * margin + 0.005
+    side = face.width - gap
+    rotvec = Rotation.from_rotvec(np.asarray(board.axis) * board.angle).as_rotvec()
+    centre = face.point(0.55 * face.length, face.width - side / 2) + np.asarray(face.normal) * 0.1
+    angle = float(np.linalg.norm(rotvec))
+    block = Box("box-on-ramp", (float(centre[0]), float(centre[1]), float(centre[2])),
+                (float(rotvec[0] / angle), float(rotvec[1] / angle), float(rotvec[2] / angle)), angle,
+                (side, side, 0.2), "block")
+    assert abs(ramp_clearance(replace(world, boxes=(*world.boxes, block))) - margin) <= 0.021

@@ -493,9 +493,10 @@ def _partition(
     return walls
 
 
-def ramp_top_reachable(world: World, *, step: float = GRID_STEP) -> bool:
+def ramp_top_reachable(world: World, *, step: float = GRID_STEP, radius: float = ROBOT_RADIUS) -> bool:
     """Whether the robot disc can drive up the hill ramp from its foot to its top edge between the boxes
-    lying on it (in the ramp's own face coordinates; the disc must stay on the board)."""
+    lying on it (in the ramp's own face coordinates; the disc must stay on the board). ``radius`` is
+    the disc's (a larger one asks for clearance: :func:`sim.world.limits.ramp_clearance`)."""
     face = world.hill()
     if face is None:
         return False
@@ -505,7 +506,7 @@ def ramp_top_reachable(world: World, *, step: float = GRID_STEP) -> bool:
     if len(vs) == 0 or len(us) == 0:
         return False
     gu, gv = np.meshgrid(us, vs, indexing="ij")
-    board = box(u0, 0.0, face.length, face.width).buffer(-ROBOT_RADIUS)
+    board = box(u0, 0.0, face.length, face.width).buffer(-radius)
     origin = np.asarray(face.origin)
     e_u, e_v = np.asarray(face.e_u), np.asarray(face.e_v)
     hulls = []
@@ -513,7 +514,7 @@ def ramp_top_reachable(world: World, *, step: float = GRID_STEP) -> bool:
         rel = b.corners() - origin
         pts = np.column_stack([rel @ e_u, rel @ e_v])
         hulls.append(shapely.convex_hull(shapely.MultiPoint(pts)))
-    blocked = unary_union(hulls).buffer(ROBOT_RADIUS) if hulls else Polygon()
+    blocked = unary_union(hulls).buffer(radius) if hulls else Polygon()
     free = shapely.contains_xy(board, gu, gv) & ~shapely.contains_xy(blocked, gu, gv)
     labels, _ = ndimage.label(free)
     low = set(labels[: max(1, int(0.4 / step)), :].ravel()) - {0}

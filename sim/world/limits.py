@@ -22,7 +22,7 @@ from scipy.sparse.csgraph import dijkstra
 from shapely.geometry import Polygon
 
 from hillclimb.errors import WorldError
-from sim.world.generate import GRID_STEP, ROBOT_RADIUS, free_space
+from sim.world.generate import GRID_STEP, ROBOT_RADIUS, free_space, ramp_top_reachable
 from sim.world.model import World
 
 V_MAX = 0.5  # m/s, the Create's top wheel speed (SPEC §3)
@@ -85,6 +85,33 @@ def physical_limit(world: World, *, step: float = GRID_STEP) -> PhysicalLimit:
     # at most a half turn to face the path at the start, and the half turn at the top
     turns = 2 * math.pi / omega
     return PhysicalLimit(path, ramp_run, turns, (path + ramp_run) / V_MAX + turns)
+
+
+#: resolution and largest value of :func:`ramp_clearance` (m)
+CLEARANCE_STEP = 0.01
+CLEARANCE_MAX = 0.2
+
+
+def ramp_clearance(world: World) -> float:
+    """How much room the narrowest way up the hill between the boxes on it leaves: the largest margin
+    (a multiple of 1 cm, at most 0.2 m) by which the robot disc's radius can grow and still drive from
+    the ramp's foot to its top edge on the board (:func:`sim.world.generate.ramp_top_reachable`, on a
+    2 cm grid). The solvability check asks for 0 (the bare disc, on a 4 cm grid); a controller that
+    steers by bumpers and cliff sensors needs some, and how much is what this measures (issue 11:
+    the `cluttered-ramp` failures are in the worlds with the least). 0.0 also when even the bare disc
+    needs the 4 cm grid's luck; ``CLEARANCE_MAX`` when nothing narrows the board below that.
+
+    :raises WorldError: the world has no hill ramp (mesh terrain has no board to measure).
+    """
+    if world.hill() is None:
+        raise WorldError("the world has no hill ramp, so no clearance is measured", field="boxes")
+    best = 0.0
+    for k in range(1, int(round(CLEARANCE_MAX / CLEARANCE_STEP)) + 1):
+        margin = k * CLEARANCE_STEP
+        if not ramp_top_reachable(world, step=0.02, radius=ROBOT_RADIUS + margin):
+            break  # a larger disc fits nowhere a smaller one did not
+        best = margin
+    return round(best, 3)
 
 
 def _grid_path(
