@@ -40,6 +40,10 @@ from sim.kinematics import (
     S_REPD,
     S_SURF,
     S_TICK,
+    S_TRC,
+    S_TRH,
+    S_TRK,
+    S_TRS,
     S_U,
     S_V,
     S_VL,
@@ -49,9 +53,13 @@ from sim.kinematics import (
     S_X,
     S_Y,
     S_Z,
+    TRIG_CS,
+    TRIG_NONE,
+    TRIG_WH,
     change_surface,
     frame,
     leave_floor,
+    same_angle,
     wheel_travel,
 )
 from sim.referee import RUNNING, judge_motion, judge_phase
@@ -157,7 +165,10 @@ def timed_advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, righ
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
-            ch, sh = math.cos(hm), math.sin(hm)
+            if st[S_TRK] != TRIG_NONE and same_angle(hm, st[S_TRH]):  # driving straight on
+                ch, sh = st[S_TRC], st[S_TRS]
+            else:
+                ch, sh = math.cos(hm), math.sin(hm)
             mx, my = ds * ch, ds * sh
             x0, y0 = st[S_U], st[S_V]
             kt = 1.0
@@ -203,10 +214,14 @@ def timed_advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, righ
         st[S_OMEGA] = (st[S_VR] - st[S_VL]) / WHEEL_TRACK
         st[S_ACCF] = (st[S_VLIN] - v_before) / dt
         c, s = frame(st, ramps, pose)
-        if has_terrain(cfg) and int(st[S_SURF]) == 0:
+        on_terrain = has_terrain(cfg) and int(st[S_SURF]) == 0
+        if on_terrain:
             terrain_frame(cfg, st[S_U], st[S_V], c, s, cfg[C_WDROP], pose)
         st[S_X], st[S_Y], st[S_Z] = pose[0, 0], pose[0, 1], pose[0, 2]
-        st[S_WH] = math.atan2(pose[1, 1], pose[1, 0])
+        wh_key = TRIG_WH + st[S_SURF]
+        if on_terrain or st[S_TRK] != wh_key:
+            st[S_WH] = math.atan2(pose[1, 1], pose[1, 0])
+            st[S_TRK] = TRIG_CS if on_terrain else wh_key
         st[S_TICK] = tick + 1
         rep_d = math.floor(st[S_ODD] + 0.5)
         rep_a = math.floor(st[S_ODA] + 0.5)
