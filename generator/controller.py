@@ -92,7 +92,14 @@ def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int,
                 rec: np.ndarray, presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
                 ticks: int) -> tuple[int, int, int]:
     """``ticks`` control periods of ``hc_step_batch`` then the simulator (see Simulator.step_many);
-    like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls)."""
+    like :meth:`CController.step`, the batch entry's status is not checked (it only rejects nulls).
+    The arrays are borrowed (sim.borrow: the caller holds them), so the call of ``advance`` per tick
+    makes no reference counting (it was 34 atomic updates per tick, ~2 % of a generated-world batch)."""
+    states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
+    phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
+    segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
+    cfg, worlds, faults, presses = borrowed(cfg), borrowed(worlds), borrowed(faults), borrowed(presses)
+    world_of = borrowed(world_of)
     running = 0
     for k in range(ticks):
         step(cs, rec_p, mask_p, out_p, n)
