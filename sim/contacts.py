@@ -37,7 +37,7 @@ def closest(px: float, py: float, seg: np.ndarray) -> tuple[float, float, float]
     return cx, cy, math.hypot(px - cx, py - cy)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def closest_k(px: float, py: float, segs: np.ndarray, k: int) -> tuple[float, float, float]:
     """:func:`closest` for row ``k`` of ``segs``, indexed in place (a row view costs reference counting)."""
     ax, ay, dx, dy = segs[k, 1], segs[k, 2], segs[k, 8], segs[k, 9]
@@ -178,7 +178,7 @@ def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: i
                 return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _ray_hit(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, k: int, max_range: float) -> float:
     """The ray's distance to row ``k`` (the tests of :func:`ray_scan`), or ``inf``."""
     if segs[k, 5] >= ONE_SIDED and dx * segs[k, 6] + dy * segs[k, 7] >= 0:

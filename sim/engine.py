@@ -126,7 +126,7 @@ def wheels_on_ground(st: np.ndarray, ramps: np.ndarray, cfg: np.ndarray) -> tupl
     return left <= limit, right <= limit, caster <= limit
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _held(presses: np.ndarray, tick: int, button: int) -> int:
     for k in range(presses.shape[0]):
         if presses[k, 2] == button and presses[k, 0] <= tick < presses[k, 1]:

@@ -45,13 +45,13 @@ S_SIZE = 41
 TRIG_NONE, TRIG_CS, TRIG_WH = 0, 1, 2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def same_angle(a: float, b: float) -> bool:
     """Whether ``a`` and ``b`` are the same float (-0.0 is not 0.0: their sines differ in sign)."""
     return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def heading_cs(state: np.ndarray) -> tuple[float, float]:
     """Cosine and sine of the heading, cached in the state row (columns S_TR*): a robot driving
     straight keeps its heading bit for bit (83 % of the robot-ticks of generated-world missions), so

@@ -147,7 +147,7 @@ def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.n
     return index
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def disc_slot(index: np.ndarray, g: int, px: float, py: float, reach: float) -> tuple[int, int, bool]:
     """Where the rows a disc test at (px, py) with ``reach`` must visit are: ``(first, last, listed)``
     — positions in ``index`` holding row numbers when ``listed``, else the row range itself (the
@@ -164,7 +164,7 @@ def disc_slot(index: np.ndarray, g: int, px: float, py: float, reach: float) -> 
     return int(index[c]), int(index[c + 1]), True
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pseudo_angle(x: float, y: float) -> float:
     """A monotone stand-in for the direction of (x, y) modulo π, in [0, 2), without trigonometry
     (the "diamond angle"): it changes at most as fast as the angle, so a window in radians is a
@@ -177,7 +177,7 @@ def pseudo_angle(x: float, y: float) -> float:
     return y / d if x >= 0.0 else 2.0 - y / d
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def near_parallel(index: np.ndarray, g: int, dx: float, dy: float) -> bool:
     """Whether the ray direction (dx, dy) is within the nearly-parallel window of a segment of grid
     ``g`` (binary search over the sorted pseudo-angles)."""
@@ -206,7 +206,7 @@ def near_parallel(index: np.ndarray, g: int, dx: float, dy: float) -> bool:
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ray_cells(index: np.ndarray, g: int, ox: float, oy: float, dx: float, dy: float,
               max_range: float) -> tuple[float, float, int, int, int, int, float, float, float, float]:
     """The start of a grid walk along the ray (Amanatides & Woo): ``t0, t1`` (the part of
