@@ -61,7 +61,7 @@ def resolve(state_xy: np.ndarray, segs: np.ndarray, lo: int, hi: int, mx: float,
     return contact, best, nbx, nby
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: float, my: float,
                index: np.ndarray, g: int) -> tuple[bool, float, float, float, float, float]:
     """:func:`resolve` on the scalar centre (``px``, ``py``), without an array (no allocation per
@@ -76,7 +76,7 @@ def resolve_xy(px: float, py: float, segs: np.ndarray, lo: int, hi: int, mx: flo
     return contact, best, nbx, nby, qx, qy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _push_out(px: float, py: float, segs: np.ndarray, a: int, b: int, listed: bool, index: np.ndarray,
               mx: float, my: float) -> tuple[bool, float, float, float, float, float, bool]:
     """The push-out of :func:`resolve_xy` over rows ``a:b`` (or the rows listed at ``index[a:b]``);
@@ -139,7 +139,7 @@ RAY_CULL_MARGIN = 1e-3
 RAY_CULL_DEN = 1e-6
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ray_cast(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: int, hi: int,
              max_range: float, index: np.ndarray, g: int) -> float:
     """Distance along the unit ray (o, d) to the nearest segment of ``lo:hi`` (all ``IR``), or ``inf``.
@@ -230,7 +230,7 @@ def ray_scan(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: i
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: int, hi: int,
                both_cone: float, behind_range: float, index: np.ndarray, g: int) -> tuple[bool, bool, bool]:
     """Bumpers from the contact directions (front half only; both within ``both_cone`` of straight

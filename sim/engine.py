@@ -134,7 +134,7 @@ def _held(presses: np.ndarray, tick: int, button: int) -> int:
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _finish_tick(st: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
                  ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray,
                  i: int, presses: np.ndarray, tick: int) -> tuple[float, float]:

@@ -83,7 +83,7 @@ def end(state: np.ndarray, outcome: int, tick: int) -> None:
     state[S_ENDT] = tick
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def judge_phase(state: np.ndarray, ramps: np.ndarray, phase: int, tick: int, cfg: np.ndarray) -> None:
     """Read the controller's phase after its step at ``tick`` (the robot has not moved yet)."""
     previous = state[S_PHASE]
@@ -111,7 +111,7 @@ def judge_phase(state: np.ndarray, ramps: np.ndarray, phase: int, tick: int, cfg
             end(state, CLIMB_FAILED, tick)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def judge_motion(state: np.ndarray, ramps: np.ndarray, front_over_top: bool, fell: bool, tick: int,
                  cfg: np.ndarray) -> None:
     """After the physics of ``tick``: top reached, fall, stuck, time cap."""

@@ -91,7 +91,7 @@ def wall_signal(gap: float) -> int:
     return int(math.floor(4095.0 * (IR_K / (IR_K + gap)) ** 2 + 0.5))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
           ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
           play: int, advance: int, c: float, s: float) -> None:
