@@ -38,6 +38,10 @@ CLOSED = [
     ("generated:7", "thesis", [1, 2], 600.0),
     ("generated:8", "clean", [3], 600.0),
 ]
+#: C missions of a multi-world batch (one robot in each generated world, seed = world seed), in the
+#: closed loop: (first world seed, number of worlds, faults, time cap s). Recorded before the
+#: trig cache and the kernel inlining of issue 9's third speed round
+MULTI = [(10, 12, "thesis", 3600.0)]
 #: terrain (needs the CyberSim reference data): C from the ramp north of the platform, traced
 TERRAIN_START = (11.2, 15.3, -90.0)
 TERRAIN_CAP = 200.0
@@ -75,6 +79,13 @@ def traced(world: str, faults: str, seed: int, cap: float, kind: str) -> dict[st
 def closed(world: str, faults: str, seeds: list[int], cap: float) -> list[list[Any]]:
     results = run_missions(_world(world), _controller("c", len(seeds)), seeds=seeds, faults=faults,
                            max_time=cap)
+    return [_summary(r) for r in results]
+
+
+def multi(first: int, count: int, faults: str, cap: float) -> list[list[Any]]:
+    seeds = list(range(first, first + count))
+    results = run_missions([_world(f"generated:{s}") for s in seeds], _controller("c", count), seeds=seeds,
+                           faults=faults, max_time=cap)
     return [_summary(r) for r in results]
 
 
@@ -122,6 +133,13 @@ def test_closed_loop_missions_match_the_reference(world: str, faults: str, seeds
     assert closed(world, faults, seeds, cap) == want
 
 
+@pytest.mark.parametrize(("first", "count", "faults", "cap"), MULTI,
+                         ids=[f"generated{f}-{f + n - 1}-{fa}" for f, n, fa, _ in MULTI])
+def test_multi_world_batch_matches_the_reference(first: int, count: int, faults: str, cap: float) -> None:
+    want = reference()["multi"][_key("generated", faults, f"{first}-{first + count - 1}", cap)]
+    assert multi(first, count, faults, cap) == want
+
+
 def test_terrain_mission_matches_the_reference(cybersim_dir: Path) -> None:
     assert terrain(cybersim_dir) == reference()["terrain"]
 
@@ -129,13 +147,16 @@ def test_terrain_mission_matches_the_reference(cybersim_dir: Path) -> None:
 def write() -> None:
     from tests.conftest import CYBERSIM_DIR
 
-    out: dict[str, Any] = {"traced": {}, "closed": {}}
+    out: dict[str, Any] = {"traced": {}, "closed": {}, "multi": {}}
     for world, faults, seed, cap in TRACED:
         runs = {kind: traced(world, faults, seed, cap, kind) for kind in ("sismic", "c")}
         assert runs["sismic"] == runs["c"], (world, faults, seed)  # sismic and C agree tick for tick
         out["traced"][_key(world, faults, seed, cap)] = runs["c"]
     for world, faults, seeds, cap in CLOSED:
         out["closed"][_key(world, faults, ",".join(map(str, seeds)), cap)] = closed(world, faults, seeds, cap)
+    for first, count, faults, cap in MULTI:
+        key = _key("generated", faults, f"{first}-{first + count - 1}", cap)
+        out["multi"][key] = multi(first, count, faults, cap)
     out["terrain"] = terrain(CYBERSIM_DIR)
     DATA.parent.mkdir(exist_ok=True)
     DATA.write_text(json.dumps(out, indent=1) + "\n")
