@@ -53,7 +53,7 @@ statechart:
     SIDE_STEP: bool = True  # a side cliff on the ramp is a side edge: small step away
     EDGE_TURN: int = 35  # deg turned away from a side edge [1, 179]
     EDGE_DRIVE: int = 80  # mm driven away from a side edge [1, 5000]
-    AVOID_TURN: int = 60  # deg turned away from an obstacle [1, 179] (thesis 3.3.2)
+    AVOID_TURN: int = 30  # deg turned away from an obstacle [1, 179] (thesis 3.3.2: 60; third round: a detour of AVOID_DRIVE then moves the robot 10 cm sideways, not 17 cm, and finds the gaps beside boxes that leave under 3 cm to spare)
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
     WALL_FOLLOW: bool = True  # a wall met after FOLLOW_EVERY grid turns is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
@@ -68,7 +68,7 @@ statechart:
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
     AVOID_GROW: int = 0  # mm added to the avoid drive for each avoidance that follows another within AVOID_CLEAR, which also keeps the side (0: thesis) [0, 1000]
     AVOID_CLEAR: int = 300  # mm of Drive Up / Drive Down without a bump that end a detour [1, 5000]
-    GIVE_UP: int = 20  # bumps on the way up, with no AVOID_CLEAR of clear Drive Up between, after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis) [0, 1000]
+    GIVE_UP: int = 30  # bumps on the way up, with no AVOID_CLEAR of clear Drive Up between, after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis; 20 before the third round's smaller detours, which need more of them) [0, 1000]
     DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
     SEARCH_CLIFFS: bool = True  # a cliff sensor in the search is an obstacle, as a bump (false: thesis, the search reacts to bumps and the wall sensor only)
     DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
@@ -93,7 +93,7 @@ statechart:
     up_angle: float = 0.0  # deg, heading up the fall line
     down_angle: float = 0.0  # deg, heading down the fall line
     avoid_sign: int = 1  # +1 avoid by turning CCW (obstacle or edge on the right), -1 CW [-1, 1]
-    avoid_turn: int = 60  # deg of the current avoid turn
+    avoid_turn: int = 30  # deg of the current avoid turn
     avoid_drive: int = 200  # mm of the current avoid drive
     prefer: int = 0  # avoid direction learnt from an edge met while avoiding (0: none yet)
     flat: int = 0  # consecutive untilted samples in Drive Down
