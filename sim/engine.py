@@ -55,7 +55,6 @@ from sim.kinematics import (
     S_SURF,
     S_TICK,
     S_TRC,
-    S_TRH,
     S_TRK,
     S_TRS,
     S_U,
@@ -68,12 +67,11 @@ from sim.kinematics import (
     S_Y,
     S_Z,
     TRIG_CS,
-    TRIG_NONE,
     TRIG_WH,
     change_surface,
     frame,
     leave_floor,
-    same_angle,
+    trig_cached,
     wheel_travel,
 )
 from sim.referee import RUNNING, judge_motion, judge_phase
@@ -265,7 +263,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             ds = 0.5 * (sl + sr)
             dphi = (sr - sl) / WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
-            if st[S_TRK] != TRIG_NONE and same_angle(hm, st[S_TRH]):  # driving straight on
+            if trig_cached(st, hm):  # driving straight on
                 ch, sh = st[S_TRC], st[S_TRS]
             else:
                 ch, sh = math.cos(hm), math.sin(hm)

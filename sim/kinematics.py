@@ -52,13 +52,19 @@ def same_angle(a: float, b: float) -> bool:
 
 
 @njit(cache=True, inline="always")
+def trig_cached(state: np.ndarray, a: float) -> bool:
+    """Whether the state row's trig cache holds the cosine and sine of angle ``a``."""
+    return state[S_TRK] != TRIG_NONE and same_angle(a, state[S_TRH])
+
+
+@njit(cache=True, inline="always")
 def heading_cs(state: np.ndarray) -> tuple[float, float]:
     """Cosine and sine of the heading, cached in the state row (columns S_TR*): a robot driving
     straight keeps its heading bit for bit (83 % of the robot-ticks of generated-world missions), so
     the cosine and sine of the heading, the mid-step heading of the next sub-step and the world
     heading's atan2 are the cached ones. A pure function of the angle, so no value changes."""
     h = state[S_H]
-    if state[S_TRK] != TRIG_NONE and same_angle(h, state[S_TRH]):
+    if trig_cached(state, h):
         return state[S_TRC], state[S_TRS]
     c, s = math.cos(h), math.sin(h)
     state[S_TRH], state[S_TRC], state[S_TRS], state[S_TRK] = h, c, s, TRIG_CS
