@@ -134,6 +134,7 @@ def test_report_shows_the_study(tmp_path: Path, straight: tuple[TuneResult, Path
     (("worlds: [nhc3]", "worlds: [nhc1]"), "separate from the training worlds", "validation.worlds"),
     (("trials: 3", "trials: 0"), "0 is less than the minimum of 1", "trials"),
     (("kind: c", "kind: bounce"), "no chart parameters", "controller.kind"),
+    (("trials: 3", "trials: 3\nobjective: median"), "'median' is not one of", "objective"),
 ])
 def test_bad_tune_specs_name_file_line_and_field(tmp_path: Path, change: tuple[str, str], message: str,
                                                  field: str) -> None:
@@ -142,6 +143,29 @@ def test_bad_tune_specs_name_file_line_and_field(tmp_path: Path, change: tuple[s
         load_tune_spec(path)
     assert info.value.location.field == field and info.value.location.line is not None
     assert str(info.value.location.file) == str(path)
+
+
+def test_the_mean_time_objective_counts_a_failure_as_the_cap(tmp_path: Path,
+                                                             straight: tuple[TuneResult, Path]) -> None:
+    """``objective: mean-time`` scores the same stored runs as their mean mission time with each failure
+    at the cap, and is a study of its own (a changed objective must not resume the other's trials)."""
+    from hillclimb.experiments.spec import make_setting
+    from hillclimb.experiments.store import ResultStore
+    from hillclimb.experiments.tune import evaluate
+
+    result, db = straight
+    tune = load_tune_spec(spec_file(tmp_path, SPEC.replace("trials: 3", "trials: 3\nobjective: mean-time")))
+    assert tune.objective == "mean-time"
+    assert tune.study_name != load_tune_spec(spec_file(tmp_path / "..", SPEC)).study_name
+    with ResultStore(db, readonly=True) as store:
+        worlds = {w.label for w in tune.training.worlds}
+        rows = [r for r in store.runs(tune.training.hash) if r["world"] in worlds]  # not the validation's
+        for row in result.trials:
+            setting = make_setting(row["params"])
+            mine = [r for r in rows if r["setting_key"] == setting.key]
+            assert len(mine) == 2
+            expected = sum(float(r["mission_time"]) if r["outcome"] == "success" else 900.0 for r in mine) / 2
+            assert evaluate(store, tune.training, setting, tune.objective).value == pytest.approx(expected)
 
 
 def test_the_builtin_spec_searches_the_thesis_parameters_on_separate_worlds() -> None:

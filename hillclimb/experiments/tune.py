@@ -10,9 +10,16 @@ The search is Optuna's TPE sampler; its study lives in the same SQLite file (Opt
 the ``k`` completed trials before it, so the same spec gives the same trials whether the tune ran in one
 go or was killed and restarted (a trial killed mid-way is marked failed and asked again).
 
-Objective (minimised): ``failures + median successful mission time / cap`` over the training runs —
-``failures`` is an integer and the time term is below 1, so fewer failures always win and the median
-mission time breaks ties; a setting without any success scores ``failures + 1``.
+Objective (minimised), chosen by the spec's ``objective:``:
+
+- ``failures`` (default): ``failures + median successful mission time / cap`` over the training runs —
+  ``failures`` is an integer and the time term is below 1, so fewer failures always win and the median
+  mission time breaks ties; a setting without any success scores ``failures + 1``;
+- ``mean-time``: the mean mission time over the training runs, a failure counting as the cap (the
+  restricted mean time to success): a failure costs ``cap / runs`` seconds, so a setting that shortens
+  most missions can win against one with a failure fewer. For a controller that already succeeds
+  nearly always and whose time is the open question (issue 11's median), the ``failures`` objective
+  spends its trials on the noise of a few failures.
 """
 
 from __future__ import annotations
@@ -44,6 +51,8 @@ TUNES_DIR = Path(__file__).resolve().parent / "tunes"
 #: key of the study's user attribute that marks it as a ``hillclimb tune`` study (and holds its spec)
 STUDY_ATTR = "hillclimb_tune"
 
+#: the objectives a tune spec can ask for (module docstring)
+OBJECTIVES = ("failures", "mean-time")
 _SAMPLE = {"type": "object", "additionalProperties": False, "required": ["worlds"],
            "properties": {"worlds": SCHEMA["properties"]["worlds"], "seeds": SCHEMA["properties"]["seeds"]}}
 _RANGE = {"type": "array", "minItems": 2, "maxItems": 2, "items": {"type": "number"}}
@@ -61,6 +70,7 @@ TUNE_SCHEMA: dict[str, Any] = {
                        "propertyNames": {"pattern": "^[A-Z][A-Z0-9_]*$"},
                        "additionalProperties": {"oneOf": [_RANGE, {"const": "declared"}]}},
         "trials": {"type": "integer", "minimum": 1},
+        "objective": {"enum": list(OBJECTIVES)},
         "sampler": {"type": "object", "additionalProperties": False,
                     "properties": {"seed": {"type": "integer", "minimum": 0},
                                    "startup_trials": {"type": "integer", "minimum": 1}}},
@@ -102,6 +112,7 @@ class TuneSpec:
     startup_trials: int
     training: ExperimentSpec
     validation: ExperimentSpec
+    objective: str = "failures"
 
     @property
     def default(self) -> Setting:
@@ -114,6 +125,8 @@ class TuneSpec:
         ident = {"conditions": self.training.hash, "space": [list(map(str, (d.name, d.type, d.low, d.high)))
                                                              for d in self.space],
                  "seed": self.seed, "startup": self.startup_trials,
+                 # a default objective leaves the name as before (studies stored by older versions resume)
+                 **({"objective": self.objective} if self.objective != "failures" else {}),
                  "worlds": [w.label for w in self.training.worlds], "seeds": list(self.training.seeds)}
         digest = hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()[:10]
         return f"{self.name}-{digest}"
@@ -149,6 +162,7 @@ def load_tune_spec(name_or_path: str | Path) -> TuneSpec:
     return TuneSpec(
         name=name, description=str(data.get("description", "")), space=space, trials=int(data["trials"]),
         seed=int(sampler.get("seed", 0)), startup_trials=int(sampler.get("startup_trials", 5)),
+        objective=str(data.get("objective", "failures")),
         training=replace(training, settings=(default,), baseline=default),
         validation=replace(validation, settings=(default,), baseline=default),
     )
@@ -199,8 +213,9 @@ class Evaluation:
     median_success: float | None
 
 
-def evaluate(store: ResultStore, spec: ExperimentSpec, setting: Setting) -> Evaluation:
-    """The objective of ``setting`` from its stored runs on ``spec``'s worlds and seeds."""
+def evaluate(store: ResultStore, spec: ExperimentSpec, setting: Setting,
+             objective: str = "failures") -> Evaluation:
+    """The objective of ``setting`` from its stored runs on ``spec``'s worlds and seeds (module docstring)."""
     worlds, seeds = {w.label for w in spec.worlds}, set(spec.seeds)
     runs = [r for r in store.runs(spec.hash) if r["setting_key"] == setting.key and r["world"] in worlds
             and int(r["seed"]) in seeds]
@@ -210,7 +225,10 @@ def evaluate(store: ResultStore, spec: ExperimentSpec, setting: Setting) -> Eval
     times = [float(r["mission_time"]) for r in runs if r["outcome"] == "success"]
     failures = len(runs) - len(times)
     median = statistics.median(times) if times else None
-    value = failures + (median / spec.max_time if median is not None else 1.0)
+    if objective == "mean-time":
+        value = (sum(times) + failures * spec.max_time) / len(runs)
+    else:
+        value = failures + (median / spec.max_time if median is not None else 1.0)
     return Evaluation(value, len(runs), failures, median)
 
 
@@ -248,7 +266,7 @@ def run_tune(tune: TuneSpec, *, db: str | Path, workers: int | None = None, sche
                                 load_if_exists=True)
     study.set_user_attr(STUDY_ATTR, {"training": tune.training.name, "validation": tune.validation.name,
                                      "default": tune.default.as_dict(), "max_time": tune.training.max_time,
-                                     "description": tune.description})
+                                     "description": tune.description, "objective": tune.objective})
     # a trial left RUNNING by a killed tune is asked again (same sampler seed, same history)
     for stale in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
         study.tell(stale.number, state=optuna.trial.TrialState.FAIL)
@@ -270,7 +288,7 @@ def run_tune(tune: TuneSpec, *, db: str | Path, workers: int | None = None, sche
             spec = replace(tune.training, settings=tuple(settings))
             run_sweep(spec, db=db, progress=False, pool=pool)
             with ResultStore(db, readonly=True) as store:
-                result = evaluate(store, spec, setting)
+                result = evaluate(store, spec, setting, tune.objective)
             for key, value in (("failures", result.failures), ("n", result.n),
                                ("median_success", result.median_success)):
                 trial.set_user_attr(key, value)

@@ -66,8 +66,10 @@ def _blocks(study: Any, attrs: dict[str, Any], specs: dict[str, Any], db: str | 
     blocks: list[Block] = [
         ("h2", f"Tune {study.study_name}" + (f" — {attrs['description']}" if attrs.get("description")
                                              else "")),
-        ("p", f"{len(rows)} completed trials (Optuna TPE). Objective, minimised: failures + median "
-              f"successful mission time / cap ({attrs['max_time']:g} s) over the training runs "
+        ("p", f"{len(rows)} completed trials (Optuna TPE). Objective, minimised: "
+              + ("mean mission time, a failure counted as the cap" if attrs.get("objective") == "mean-time"
+                 else "failures + median successful mission time / cap")
+              + f" ({attrs['max_time']:g} s) over the training runs "
               f"(`{attrs['training']}`); trial 0 is the chart's default."),
     ]
     if not rows:
