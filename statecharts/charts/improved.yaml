@@ -63,6 +63,9 @@ statechart:
     FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
     FOLLOW_EVERY: int = 1  # grid turns (straight legs chosen on the grid) between two wall follows (1: the first round's chart - after a follow, the next wall met is followed again) [1, 1000]
+    BUMP_FOLLOW: bool = True  # an obstacle bumped in the search is followed too, once Bump Turn has it on the right (false: only walls the wall sensor meets first, the third round) (fourth round)
+    FOLLOW_CLOSE: float = 1.5  # cells: a follow back this close to where it began, after FOLLOW_LOOP_MIN mm, has gone once round an obstacle and ends (0: never, the third round) [0.0, 100.0] (fourth round)
+    FOLLOW_LOOP_MIN: int = 2000  # mm followed before a return to the start counts as a closed loop [0, 100000]
     FOLLOW_MARK: bool = True  # mark the grid cell by cell along the wall-following track (false: the grid learns only the bumps there)
     FOLLOW_BUMP_TURN: int = 45  # deg turned CCW after a bump while following [1, 179]
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
@@ -112,6 +115,8 @@ statechart:
     dy2: float = 0.0  # cells
     stall: int = 0  # ticks of the current back-up without a change of netDistance
     last_d: int = 0  # mm, netDistance at the last tick of the current back-up
+    fx: float = 0.0  # cells, where the current wall follow began (FOLLOW_CLOSE)
+    fy: float = 0.0  # cells
     px: float = 0.0  # cells, position of the last grid cell marked while following a wall
     py: float = 0.0  # cells
   root state:
@@ -285,6 +290,8 @@ statechart:
                       grid_turns = 0
                       px = x
                       py = y
+                      fx = x
+                      fy = y
                       tilt = 0
                   # thesis 3.2.4: a wall, marked; the new heading chosen on the grid (3.2.1, 3.2.2).
                   # change TILT_HOLD: not while tilted samples are being counted - the foot of a board
@@ -363,6 +370,23 @@ statechart:
                   leftWheelSpeed = -TURN_SPEED
                   rightWheelSpeed = TURN_SPEED
                 transitions:
+                  # change BUMP_FOLLOW (fourth round): the obstacle now on the right is followed, as a wall the
+                  # wall sensor met first is - a bumped ramp side leads round to the foot; a bumped block is
+                  # circled once (FOLLOW_CLOSE ends the follow where it began)
+                  - target: Follow Straight
+                    guard: BUMP_FOLLOW and WALL_FOLLOW and follow_next and wallSignal >= WALL_THRESHOLD
+                    priority: 2
+                    action: |
+                      mark_obstacle(x, y, wrap180(netAngle + WALL_SENSOR_ANGLE))
+                      d0 = netDistance
+                      f0 = netDistance
+                      follow_next = False
+                      grid_turns = 0
+                      px = x
+                      py = y
+                      fx = x
+                      fy = y
+                      tilt = 0
                   - target: Turn
                     guard: wallSignal >= WALL_THRESHOLD
                     priority: 1
@@ -385,7 +409,7 @@ statechart:
                   rightWheelSpeed = FOLLOW_SPEED
                 transitions:
                   - target: Bump Backup
-                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and (abs(netDistance - f0) >= FOLLOW_DISTANCE or (FOLLOW_CLOSE > 0.0 and abs(netDistance - f0) >= FOLLOW_LOOP_MIN and (x - fx) * (x - fx) + (y - fy) * (y - fy) <= FOLLOW_CLOSE * FOLLOW_CLOSE))
                     priority: 5
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -422,9 +446,10 @@ statechart:
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
-                  # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
+                  # the follow is over (FOLLOW_DISTANCE, or a closed loop: FOLLOW_CLOSE): the grid chooses the next
+                  # heading (thesis 3.2.2), away from the wall
                   - target: Turn
-                    guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (abs(netDistance - f0) >= FOLLOW_DISTANCE or (FOLLOW_CLOSE > 0.0 and abs(netDistance - f0) >= FOLLOW_LOOP_MIN and (x - fx) * (x - fx) + (y - fy) * (y - fy) <= FOLLOW_CLOSE * FOLLOW_CLOSE))
                     priority: 2
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -471,7 +496,7 @@ statechart:
                   rightWheelSpeed = FOLLOW_INNER
                 transitions:
                   - target: Bump Backup
-                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and (abs(netDistance - f0) >= FOLLOW_DISTANCE or (FOLLOW_CLOSE > 0.0 and abs(netDistance - f0) >= FOLLOW_LOOP_MIN and (x - fx) * (x - fx) + (y - fy) * (y - fy) <= FOLLOW_CLOSE * FOLLOW_CLOSE))
                     priority: 5
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -508,9 +533,10 @@ statechart:
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
-                  # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
+                  # the follow is over (FOLLOW_DISTANCE, or a closed loop: FOLLOW_CLOSE): the grid chooses the next
+                  # heading (thesis 3.2.2), away from the wall
                   - target: Turn
-                    guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (abs(netDistance - f0) >= FOLLOW_DISTANCE or (FOLLOW_CLOSE > 0.0 and abs(netDistance - f0) >= FOLLOW_LOOP_MIN and (x - fx) * (x - fx) + (y - fy) * (y - fy) <= FOLLOW_CLOSE * FOLLOW_CLOSE))
                     priority: 2
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -555,7 +581,7 @@ statechart:
                   rightWheelSpeed = FOLLOW_SPEED
                 transitions:
                   - target: Bump Backup
-                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (bumpLeft or bumpRight or (SEARCH_CLIFFS and (cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight))) and (abs(netDistance - f0) >= FOLLOW_DISTANCE or (FOLLOW_CLOSE > 0.0 and abs(netDistance - f0) >= FOLLOW_LOOP_MIN and (x - fx) * (x - fx) + (y - fy) * (y - fy) <= FOLLOW_CLOSE * FOLLOW_CLOSE))
                     priority: 5
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
@@ -592,9 +618,10 @@ statechart:
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
-                  # the follow is over: the grid chooses the next heading (thesis 3.2.2), away from the wall
+                  # the follow is over (FOLLOW_DISTANCE, or a closed loop: FOLLOW_CLOSE): the grid chooses the next
+                  # heading (thesis 3.2.2), away from the wall
                   - target: Turn
-                    guard: abs(netDistance - f0) >= FOLLOW_DISTANCE
+                    guard: (abs(netDistance - f0) >= FOLLOW_DISTANCE or (FOLLOW_CLOSE > 0.0 and abs(netDistance - f0) >= FOLLOW_LOOP_MIN and (x - fx) * (x - fx) + (y - fy) * (y - fy) <= FOLLOW_CLOSE * FOLLOW_CLOSE))
                     priority: 2
                     action: |
                       x = advance_x(x, wrap180(netAngle), abs(netDistance - d0))
