@@ -168,6 +168,35 @@ def test_the_mean_time_objective_counts_a_failure_as_the_cap(tmp_path: Path,
             assert evaluate(store, tune.training, setting, tune.objective).value == pytest.approx(expected)
 
 
+def test_a_chart_changed_while_the_tune_runs_stops_it(tmp_path: Path,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    """Runs are keyed by the chart's content: a chart edited between two trials would silently mix two
+    charts' objectives in one study (and re-run every earlier setting). The tune stops with one message."""
+    import shutil
+
+    from hillclimb.experiments import executor
+
+    charts = Path(__file__).resolve().parent.parent / "statecharts" / "charts"
+    for name in ("controller.yaml", "search.yaml", "climb.yaml"):
+        shutil.copy(charts / name, tmp_path / name)
+    chart = tmp_path / "controller.yaml"
+    text = SPEC.replace("controller: {kind: c}", f"controller: {{kind: c, chart: {chart}}}")
+    spec = spec_file(tmp_path, text)
+    real = executor.run_sweep
+
+    def sweep_then_edit(*args: object, **kwargs: object) -> object:
+        out = real(*args, **kwargs)  # type: ignore[arg-type]
+        search = tmp_path / "search.yaml"
+        search.write_text(search.read_text().replace("CELL_SIZE: int = 350", "CELL_SIZE: int = 351"))
+        return out
+
+    monkeypatch.setattr(executor, "run_sweep", sweep_then_edit)
+    with pytest.raises(ExperimentError, match="changed while the tune ran") as info:
+        run_tune(load_tune_spec(spec), db=tmp_path / "t.db", workers=1, progress=False)
+    assert "1 trials are stored" in str(info.value)
+    assert info.value.location.field == "controller.chart"
+
+
 def test_the_builtin_spec_searches_the_thesis_parameters_on_separate_worlds() -> None:
     tune = load_tune_spec("tune-thesis-small")
     assert [d.name for d in tune.space] == ["N_DIRECTIONS", "CELL_SIZE", "DRIVE_SPEED"]

@@ -286,6 +286,12 @@ def run_tune(tune: TuneSpec, *, db: str | Path, workers: int | None = None, sche
             setting = make_setting(trial.params)
             settings = list(dict.fromkeys([*settings, setting]))
             spec = replace(tune.training, settings=tuple(settings))
+            if spec.hash != tune.training.hash:  # the hash reads the chart: its digest is part of it
+                raise ExperimentError(
+                    f"the chart {spec.chart or 'controller.yaml'} changed while the tune ran (its runs "
+                    f"would no longer compare with the {done} trials before); {done} trials are stored - "
+                    "restore the chart to resume this study, or start a new one with the changed chart",
+                    file=spec.chart, field="controller.chart")
             run_sweep(spec, db=db, progress=False, pool=pool)
             with ResultStore(db, readonly=True) as store:
                 result = evaluate(store, spec, setting, tune.objective)
