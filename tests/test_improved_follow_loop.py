@@ -76,11 +76,11 @@ def test_follow_close_ends_a_follow_that_went_once_round_an_obstacle() -> None:
     states = square_loop(b, 700)  # a 0.7 m square: 2.8 m round, under FOLLOW_DISTANCE (8 m)
     assert states[-1] == "Turn"
     followed = int(b.inputs["netDistance"][0]) - f0
-    # ended when the dead reckoning came back within 1.5 cells (525 mm) of the start, after 2 m
+    # ended when the dead reckoning came back within FOLLOW_CLOSE = 2 cells (700 mm) of the start, after 2 m
     assert 2000 <= followed <= 2800
     dx, dy = b.ctx["x"] - b.ctx["fx"], b.ctx["y"] - b.ctx["fy"]
-    assert (dx * dx + dy * dy) ** 0.5 <= 1.5
-    assert (2800 - followed) / CELL_SIZE <= 1.5 + 1e-9  # and no earlier than that distance allows
+    assert (dx * dx + dy * dy) ** 0.5 <= 2.0
+    assert (2800 - followed) / CELL_SIZE <= 2.0 + 1e-9  # and no earlier than that distance allows
 
 
 def test_follow_close_zero_follows_on_round_the_obstacle() -> None:

@@ -26,13 +26,13 @@ statechart:
     that aims up the fall line from the accelerometer, keeps aligned, steps away from side edges and
     comes back down along the fall line.
   preamble: |
-    SEARCH_SPEED: int = 350  # mm/s, forward speed of the search's Drive [1, 500] (thesis 3.2.4: DRIVE_SPEED 40)
+    SEARCH_SPEED: int = 265  # mm/s, forward speed of the search's Drive [1, 500] (thesis 3.2.4: DRIVE_SPEED 40; 350 before the fourth round's tune)
     CLIMB_SPEED: int = 150  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40; above 100 it needs TOP_BACKUP)
     TURN_SPEED: int = 150  # mm/s per wheel, turning in place in the search [1, 500] (thesis charts: 50)
     CLIMB_TURN_SPEED: int = 50  # mm/s per wheel, turning on the ramp: slow, the wheels' 0.5 m/s2 braking overshoots a 150 mm/s turn by ~10 deg [1, 500]
     N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
-    SEARCH_DISTANCE: int = 5000  # mm, reach of one ray [0, 100000] (thesis 3.2.2)
+    SEARCH_DISTANCE: int = 5300  # mm, reach of one ray [0, 100000] (thesis 3.2.2; 5000 before the fourth round's tune)
     GRID_CELLS: int = 161  # cells per side [3, 2001] (thesis 3.2.1)
     OBSTACLE_DISTANCE: int = 200  # mm from the robot centre to a detected obstacle [0, 4000] (thesis 3.2.1)
     WALL_SENSOR_ANGLE: int = -40  # deg, where the wall sensor sees a wall, relative to the heading [-180, 180] (SPEC §3)
@@ -57,14 +57,14 @@ statechart:
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
     WALL_FOLLOW: bool = True  # a wall met after FOLLOW_EVERY grid turns is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
-    FOLLOW_DISTANCE: int = 8000  # mm followed along a wall before the grid chooses again [1, 100000]
-    FOLLOW_SPEED: int = 250  # mm/s, outer wheel while following [1, 500]
+    FOLLOW_DISTANCE: int = 9500  # mm followed along a wall before the grid chooses again [1, 100000] (8000 before the fourth round's tune)
+    FOLLOW_SPEED: int = 275  # mm/s, outer wheel while following [1, 500] (250 before the fourth round's tune)
     FOLLOW_INNER: int = 100  # mm/s, inner wheel while veering toward or away from the wall [-500, 500]
     FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
     FOLLOW_EVERY: int = 1  # grid turns (straight legs chosen on the grid) between two wall follows (1: the first round's chart - after a follow, the next wall met is followed again) [1, 1000]
     BUMP_FOLLOW: bool = True  # an obstacle bumped in the search is followed too, once Bump Turn has it on the right (false: only walls the wall sensor meets first, the third round) (fourth round)
-    FOLLOW_CLOSE: float = 1.5  # cells: a follow back this close to where it began, after FOLLOW_LOOP_MIN mm, has gone once round an obstacle and ends (0: never, the third round) [0.0, 100.0] (fourth round)
+    FOLLOW_CLOSE: float = 2.0  # cells: a follow back this close to where it began, after FOLLOW_LOOP_MIN mm, has gone once round an obstacle and ends (0: never, the third round) [0.0, 100.0] (fourth round; 2.0 from its tune)
     FOLLOW_LOOP_MIN: int = 2000  # mm followed before a return to the start counts as a closed loop [0, 100000]
     FOLLOW_MARK: bool = True  # mark the grid cell by cell along the wall-following track (false: the grid learns only the bumps there)
     FOLLOW_BUMP_TURN: int = 45  # deg turned CCW after a bump while following [1, 179]
