@@ -168,18 +168,39 @@ def test_the_mean_time_objective_counts_a_failure_as_the_cap(tmp_path: Path,
             assert evaluate(store, tune.training, setting, tune.objective).value == pytest.approx(expected)
 
 
+def copied_charts(folder: Path) -> Path:
+    """The thesis charts copied into ``folder``; returns the copied controller.yaml."""
+    import shutil
+
+    charts = Path(__file__).resolve().parent.parent / "statecharts" / "charts"
+    for name in ("controller.yaml", "search.yaml", "climb.yaml"):
+        shutil.copy(charts / name, folder / name)
+    return folder / "controller.yaml"
+
+
+def test_the_report_finds_the_validation_runs_after_the_chart_changed(tmp_path: Path) -> None:
+    """A chart edited after its tune (e.g. the tuned values committed as its defaults) gets a new hash;
+    the report still shows the validation runs stored under the old one, not an empty table."""
+    chart = copied_charts(tmp_path)
+    text = SPEC.replace("controller: {kind: c}", f"controller: {{kind: c, chart: {chart}}}")
+    spec = spec_file(tmp_path, text)
+    db = tmp_path / "t.db"
+    run_tune(load_tune_spec(spec), db=db, workers=2, progress=False)
+    search = tmp_path / "search.yaml"
+    search.write_text(search.read_text().replace("CELL_SIZE: int = 350", "CELL_SIZE: int = 351"))
+    md, _html = write_report(db, tmp_path / "report", trajectories=False)
+    table = md.read_text().split("### Validation: 1 separate worlds × 2 seeds")[1].split("\n\n")[1]
+    rows = [line.split("|") for line in table.splitlines()[2:]]
+    assert [(r[1].strip(), r[3].strip()) for r in rows] == [("default", "2"), ("best", "2")]
+
+
 def test_a_chart_changed_while_the_tune_runs_stops_it(tmp_path: Path,
                                                      monkeypatch: pytest.MonkeyPatch) -> None:
     """Runs are keyed by the chart's content: a chart edited between two trials would silently mix two
     charts' objectives in one study (and re-run every earlier setting). The tune stops with one message."""
-    import shutil
-
     from hillclimb.experiments import executor
 
-    charts = Path(__file__).resolve().parent.parent / "statecharts" / "charts"
-    for name in ("controller.yaml", "search.yaml", "climb.yaml"):
-        shutil.copy(charts / name, tmp_path / name)
-    chart = tmp_path / "controller.yaml"
+    chart = copied_charts(tmp_path)
     text = SPEC.replace("controller: {kind: c}", f"controller: {{kind: c, chart: {chart}}}")
     spec = spec_file(tmp_path, text)
     real = executor.run_sweep

@@ -348,11 +348,15 @@ def trial_rows(study: Any) -> list[dict[str, Any]]:
 
 
 def validation_summaries(db: str | Path, spec: ExperimentSpec, default: Setting,
-                         best: Setting) -> dict[str, SettingSummary]:
-    """Default and best pooled over the validation worlds (Wilson interval, log-rank p against default)."""
+                         best: Setting, *, spec_hash: str | None = None) -> dict[str, SettingSummary]:
+    """Default and best pooled over the validation worlds (Wilson interval, log-rank p against default).
+
+    :param spec_hash: the hash the runs were stored under (a report passes the stored one: ``spec.hash``
+        reads the chart as it is now, which may have changed since the tune ran).
+    """
     worlds, seeds = {w.label for w in spec.worlds}, set(spec.seeds)
     with ResultStore(db, readonly=True) as store:
-        runs = store.runs(spec.hash)
+        runs = store.runs(spec_hash or spec.hash)
 
     def records(setting: Setting) -> list[RunRecord]:
         return [RunRecord(r["outcome"], float(r["mission_time"] or 0.0), r["search_time"]) for r in runs

@@ -49,7 +49,10 @@ def study_blocks(db: str | Path, out: Path) -> tuple[list[Block], set[str]]:
     blocks: list[Block] = []
     training: set[str] = set()
     with ResultStore(db, readonly=True) as store:
-        specs = {name: spec_from_json(text) for _hash, name, text in store.specs()}
+        # by name, with the hash the runs were stored under (oldest first: a re-run spec comes later)
+        specs: dict[str, list[tuple[str, Any]]] = {}
+        for spec_hash, name, text in store.specs():
+            specs.setdefault(name, []).append((spec_hash, spec_from_json(text)))
     for i, summary in enumerate(optuna.get_all_study_summaries(storage)):
         attrs = summary.user_attrs.get(STUDY_ATTR)
         if attrs is None:
@@ -93,12 +96,14 @@ def _blocks(study: Any, attrs: dict[str, Any], specs: dict[str, Any], db: str | 
     except (RuntimeError, ValueError) as exc:  # fewer than two distinct completed trials
         plt.close("all")
         blocks.append(("p", f"Parameter importances not available: {exc}"))
-    validation = specs.get(attrs["validation"])
     best, default = best_setting(study), make_setting(attrs["default"])
-    if validation is None or best.key not in {s.key for s in validation.settings}:
+    # the stored validation sweep that ran this study's best (the latest, if the spec ran more than once)
+    found = [(h, v) for h, v in specs.get(attrs["validation"], []) if best.key in {s.key for s in v.settings}]
+    if not found:
         blocks.append(("p", "The validation sweep has not run yet (the tune stopped before it)."))
         return blocks
-    summaries = validation_summaries(db, validation, default, best)
+    stored_hash, validation = found[-1]
+    summaries = validation_summaries(db, validation, default, best, spec_hash=stored_hash)
     table = []
     for which, setting in (("default", default), ("best", best)):
         m = summaries[which]
