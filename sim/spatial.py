@@ -57,28 +57,50 @@ _PARALLEL = 1.01e-6
 BODY, RAY = 0, 1
 
 
-def _grid(segs: np.ndarray, rows: range, margin: float, cell: float) -> tuple[list[float], list[list[int]]]:
-    """Header (start offsets still 0) and per-cell row lists of one grid (none below MIN_ROWS rows)."""
+def _grid(segs: np.ndarray, rows: range, margin: float,
+          cell: float) -> tuple[list[float], np.ndarray, np.ndarray]:
+    """Header (start offsets still 0) and the cells of one grid (none below MIN_ROWS rows): per cell
+    the end of its rows in ``listed`` (cell ``c``'s rows are ``listed[ends[c - 1]:ends[c]]``)."""
+    empty = np.zeros(0, dtype=np.int64)
     if len(rows) < MIN_ROWS:
-        return [0.0, 0.0, 1.0 / cell, 0, 0, 0, margin, cell, rows.start, rows.stop, 0.0, 0, 0], []
+        return [0.0, 0.0, 1.0 / cell, 0, 0, 0, margin, cell, rows.start, rows.stop, 0.0, 0, 0], empty, empty
     box = segs[rows.start:rows.stop]
     x0 = float(box[:, _XMIN].min()) - margin
     y0 = float(box[:, _YMIN].min()) - margin
     nx = int(math.floor((float(box[:, _XMAX].max()) + margin - x0) / cell)) + 1
     ny = int(math.floor((float(box[:, _YMAX].max()) + margin - y0) / cell)) + 1
-    cells: list[list[int]] = [[] for _ in range(nx * ny)]
     # cells whose square overlaps the box widened by the margin and SLACK (against rounding in the
     # cell arithmetic: a superset only adds segments the exact tests reject)
     wide = margin + SLACK
-    i0s = np.clip(np.floor((box[:, _XMIN] - wide - x0) / cell).astype(np.int64), 0, nx - 1).tolist()
-    i1s = np.clip(np.floor((box[:, _XMAX] + wide - x0) / cell).astype(np.int64), 0, nx - 1).tolist()
-    j0s = np.clip(np.floor((box[:, _YMIN] - wide - y0) / cell).astype(np.int64), 0, ny - 1).tolist()
-    j1s = np.clip(np.floor((box[:, _YMAX] + wide - y0) / cell).astype(np.int64), 0, ny - 1).tolist()
-    for k, i0, i1, j0, j1 in zip(rows, i0s, i1s, j0s, j1s, strict=True):
-        for j in range(j0, j1 + 1):
-            for i in range(i0, i1 + 1):
-                cells[j * nx + i].append(k)
-    return [x0, y0, 1.0 / cell, nx, ny, 0, margin, cell, rows.start, rows.stop, 0.0, 0, 0], cells
+    i0s = np.clip(np.floor((box[:, _XMIN] - wide - x0) / cell).astype(np.int64), 0, nx - 1)
+    i1s = np.clip(np.floor((box[:, _XMAX] + wide - x0) / cell).astype(np.int64), 0, nx - 1)
+    j0s = np.clip(np.floor((box[:, _YMIN] - wide - y0) / cell).astype(np.int64), 0, ny - 1)
+    j1s = np.clip(np.floor((box[:, _YMAX] + wide - y0) / cell).astype(np.int64), 0, ny - 1)
+    ends, listed = _fill_cells(rows.start, nx * ny, nx, i0s, i1s, j0s, j1s)
+    return [x0, y0, 1.0 / cell, nx, ny, 0, margin, cell, rows.start, rows.stop, 0.0, 0, 0], ends, listed
+
+
+@njit(cache=True)
+def _fill_cells(first: int, cells: int, nx: int, i0s: np.ndarray, i1s: np.ndarray, j0s: np.ndarray,
+                j1s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every row ``first + k`` listed in each cell its box spans (``i0s[k]..i1s[k]`` by
+    ``j0s[k]..j1s[k]``), in ascending row order: the cells' ends and rows as :func:`_grid` returns
+    them (counted first, then filled: a Python list per cell made building NHC1's index take 3 ms,
+    ~70 ns per tick of a one-robot mission)."""
+    counts = np.zeros(cells, dtype=np.int64)
+    for k in range(i0s.shape[0]):
+        for j in range(j0s[k], j1s[k] + 1):
+            for i in range(i0s[k], i1s[k] + 1):
+                counts[j * nx + i] += 1
+    ends = np.cumsum(counts)
+    at = ends - counts
+    listed = np.empty(ends[-1] if cells > 0 else 0, dtype=np.int64)
+    for k in range(i0s.shape[0]):
+        for j in range(j0s[k], j1s[k] + 1):
+            for i in range(i0s[k], i1s[k] + 1):
+                listed[at[j * nx + i]] = first + k
+                at[j * nx + i] += 1
+    return ends, listed
 
 
 def _directions(segs: np.ndarray, rows: range) -> tuple[float, list[float]]:
@@ -92,17 +114,29 @@ def _directions(segs: np.ndarray, rows: range) -> tuple[float, list[float]]:
     return window, sorted(pseudo_angle(x, y) for x, y in e.tolist())
 
 
-def _parallel_bins(window: float, angles: list[float]) -> list[float]:
+def _parallel_bins(window: float, angles: list[float]) -> np.ndarray:
     """1 for every pseudo-angle bin some direction of ``angles`` is within ``window`` of (a superset:
     widened by half a bin and a margin far above rounding), else 0: a ray in a 0 bin is within the
     window of no segment, so :func:`near_parallel` answers False without the binary search."""
     width = 2.0 / PAR_BINS
     if window >= 1.0:
-        return [1.0] * PAR_BINS
-    centres = (np.arange(PAR_BINS) + 0.5) * width
-    gap = np.abs(np.asarray(angles)[None, :] - centres[:, None])
-    near = (np.minimum(gap, 2.0 - gap) < window + 0.5 * width + 1e-9).any(axis=1)
-    return near.astype(np.float64).tolist()
+        return np.ones(PAR_BINS)
+    return _near_bins(np.asarray(angles, dtype=np.float64), width, window + 0.5 * width + 1e-9)
+
+
+@njit(cache=True)
+def _near_bins(angles: np.ndarray, width: float, bound: float) -> np.ndarray:
+    """Per bin, 1.0 when some angle's circular gap to the bin's centre is below ``bound`` (the
+    (bins × angles) table of gaps in NumPy took 1.5 ms for NHC1's floor)."""
+    out = np.zeros(PAR_BINS)
+    for b in range(PAR_BINS):
+        centre = (b + 0.5) * width
+        for a in angles:
+            gap = abs(a - centre)
+            if min(gap, 2.0 - gap) < bound:
+                out[b] = 1.0
+                break
+    return out
 
 
 def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.ndarray:
@@ -110,39 +144,39 @@ def build_index(segs: np.ndarray, bounds: np.ndarray, body_reach: float) -> np.n
     of a disc test (body radius plus the longest slop or spurious-bump range)."""
     n_grids = 2 * bounds.shape[0]
     heads: list[list[float]] = []
-    all_cells: list[list[list[int]]] = []
+    all_cells: list[tuple[np.ndarray, np.ndarray]] = []
     all_angles: list[list[float]] = []
-    all_bins: list[list[float]] = []
+    all_bins: list[np.ndarray] = []
     for s in range(bounds.shape[0]):
         lo, ir_lo, coll_hi, hi = (int(v) for v in bounds[s])
         for kind, rows, margin, cell in ((BODY, range(lo, coll_hi), body_reach + GUARD, CELL),
                                          (RAY, range(ir_lo, hi), 1e-3, RAY_CELL)):
-            head, cells = _grid(segs, rows, margin, cell)
+            head, ends, listed = _grid(segs, rows, margin, cell)
             window, angles = _directions(segs, rows) if kind == RAY else (0.0, [])
             head[G_PAR] = window
             heads.append(head)
-            all_cells.append(cells)
+            all_cells.append((ends, listed))
             all_angles.append(angles)
-            all_bins.append(_parallel_bins(window, angles) if kind == RAY and angles else [])
-    out: list[float] = [float(n_grids)]
-    for head in heads:
-        out.extend(float(v) for v in head)
+            all_bins.append(_parallel_bins(window, angles) if kind == RAY and angles else np.zeros(0))
+    # the layout of the module doc: counts, headers, angles and bins, cell starts, the cells' rows
+    at = 1 + n_grids * G_HEAD
     for g, angles in enumerate(all_angles):
-        out[1 + g * G_HEAD + G_ANGLES] = float(len(out))
-        out.extend(angles)
-        out[1 + g * G_HEAD + G_BINS] = float(len(out))
-        out.extend(all_bins[g])
-    item = len(out) + sum(len(grid) + 1 for grid in all_cells)  # where the first cell's rows go
-    for g, grid in enumerate(all_cells):
-        out[1 + g * G_HEAD + G_START] = float(len(out))
-        out.append(float(item))
-        for rows_of_cell in grid:
-            item += len(rows_of_cell)
-            out.append(float(item))
-    for grid in all_cells:
-        for rows_of_cell in grid:
-            out.extend(rows_of_cell)
-    index = np.asarray(out, dtype=np.float64)
+        heads[g][G_ANGLES] = float(at)
+        at += len(angles)
+        heads[g][G_BINS] = float(at)
+        at += len(all_bins[g])
+    item = at + sum(len(ends) + 1 for ends, _ in all_cells)  # where the first cell's rows go
+    parts: list[np.ndarray] = [np.zeros(0)]  # the headers, once their cell starts are known
+    for g, angles in enumerate(all_angles):
+        parts += [np.asarray(angles, dtype=np.float64), all_bins[g]]
+    for g, (ends, _) in enumerate(all_cells):
+        heads[g][G_START] = float(at)
+        parts.append(np.concatenate([[float(item)], item + ends.astype(np.float64)]))
+        at += len(ends) + 1
+        item += int(ends[-1]) if len(ends) else 0
+    parts[0] = np.array([float(n_grids)] + [float(v) for head in heads for v in head])
+    parts += [listed.astype(np.float64) for _, listed in all_cells]
+    index = np.concatenate(parts)
     assert len(index) == item
     return index
 

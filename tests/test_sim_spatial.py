@@ -89,3 +89,31 @@ def test_parallel_bins_never_change_the_answer(name: str, make: object) -> None:
             assert near_parallel(index, g, dx, dy) == exact, (surf, a)
             flagged += exact
     assert flagged > 0
+
+
+@pytest.mark.parametrize(("name", "make"), WORLDS, ids=[n for n, _ in WORLDS])
+def test_cells_list_the_rows_whose_widened_box_overlaps_them(name: str, make: object) -> None:
+    """Each cell's rows, checked one box at a time against the cell's square (the listing is built
+    by counting kernels; this is the plain definition, in ascending row order)."""
+    from sim.spatial import G_CELL, G_HEAD, G_HI, G_LO, G_MARGIN, G_NX, G_NY, G_START, G_X0, G_Y0, SLACK
+
+    scene = compile_scene(make(), SimConfig())  # type: ignore[operator]
+    segs = scene.segments
+    index = build_index(segs, scene.seg_bounds, BODY_RADIUS + 0.05)
+    listed = 0
+    for g in range(int(index[0])):
+        h = 1 + g * G_HEAD
+        nx, ny, start = int(index[h + G_NX]), int(index[h + G_NY]), int(index[h + G_START])
+        rows = range(int(index[h + G_LO]), int(index[h + G_HI]))
+        x0, y0, cell, wide = index[h + G_X0], index[h + G_Y0], index[h + G_CELL], index[h + G_MARGIN] + SLACK
+        for c in range(nx * ny):
+            i, j = c % nx, c // nx
+            got = index[int(index[start + c]):int(index[start + c + 1])].astype(int).tolist()
+            want = [k for k in rows
+                    if min(nx - 1, max(0, math.floor((segs[k, 11] - wide - x0) / cell))) <= i
+                    <= min(nx - 1, max(0, math.floor((segs[k, 12] + wide - x0) / cell)))
+                    and min(ny - 1, max(0, math.floor((segs[k, 13] - wide - y0) / cell))) <= j
+                    <= min(ny - 1, max(0, math.floor((segs[k, 14] + wide - y0) / cell)))]
+            assert got == want, (g, c)
+            listed += len(got)
+    assert listed > 100
