@@ -112,8 +112,8 @@ def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int,
 
 @njit(cache=True)
 def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out_p: int, status_p: int,
-                 n: int, raw: np.ndarray, frames: np.ndarray, moves: np.ndarray, bools: np.ndarray,
-                 bits: np.ndarray, left: np.ndarray, right: np.ndarray, phases: np.ndarray,
+                 n: int, records: np.ndarray, frames: np.ndarray, left: np.ndarray, right: np.ndarray,
+                 phases: np.ndarray,
                  states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
                  index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, worlds: np.ndarray,
                  world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray,
@@ -122,8 +122,7 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
     """As :func:`_batch_loop` through Open Interface frames and ``hc_stream_step_batch``; stops before
     advancing a tick whose frame the C parser rejected. The arrays are borrowed (sim.borrow: the
     caller holds them), so the calls and row views inside make no reference counting."""
-    raw, frames, moves, bools = borrowed(raw), borrowed(frames), borrowed(moves), borrowed(bools)
-    bits = borrowed(bits)
+    records, frames = borrowed(records), borrowed(frames)
     states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
     phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
     segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
@@ -131,7 +130,7 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
     world_of = borrowed(world_of)
     running = 0
     for k in range(ticks):
-        encode_frames(raw, frames, moves, bools, bits)
+        encode_frames(records, frames)
         code = step(cs, rec_p, frames_p, mask_p, out_p, status_p, n)
         if code != 0:
             return k, running, code

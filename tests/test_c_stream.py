@@ -20,8 +20,10 @@ from generator.oi_stream import (
     PACKET_OFFSETS,
     StreamError,
     decode_group6,
+    encode_frames,
     encode_group6,
     encode_group6_batch,
+    encode_plan,
     frame_status,
 )
 from hillclimb.errors import HillclimbError
@@ -83,6 +85,18 @@ def test_batch_encoding_equals_single_and_booleans_become_bits() -> None:
     for i in range(3):
         assert frames[i].tobytes() == encode_group6(rec[i:i + 1])
     assert list(frames[:, 3]) == [0, 1, 1] and list(frames[:, 4]) == [0, 1, 1]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.binary(min_size=3 * INPUTS_DTYPE.itemsize, max_size=3 * INPUTS_DTYPE.itemsize))
+def test_encoder_writes_the_bytes_the_field_tables_define(data: bytes) -> None:
+    """The written-out encoder against the byte moves derived from the field declarations, on any
+    record bytes (booleans and bits holding any value, every integer in range)."""
+    rec = np.frombuffer(bytearray(data), dtype=INPUTS_DTYPE).copy()
+    fast, plan = np.zeros((3, FRAME_SIZE), dtype=np.uint8), np.zeros((3, FRAME_SIZE), dtype=np.uint8)
+    encode_frames(rec, fast)
+    encode_plan(rec.view(np.uint8).reshape(3, -1), plan)
+    assert fast.tobytes() == plan.tobytes()
 
 
 @settings(max_examples=200, deadline=None)
