@@ -23,6 +23,10 @@ from hillclimb.errors import BuildError
 #: SPEC §7: the generated C compiles warning-free with these on gcc and clang
 WARNINGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")
 OPTIMIZE = ("-O2",)
+#: the simulator's library (linux) is optimized across its files: the stream entry then inlines the
+#: frame parser and the sensor-struct conversion (passed by value), ~30 ns of a one-robot tick's ~120 ns
+#: in C; the same IEEE arithmetic (no fast-math, no FMA without -march), so the same results
+LINUX_LTO = ("-flto",)
 SANITIZE = ("-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g")
 LINUX_SHARED = ("-fPIC", "-fvisibility=hidden", "-DHC_BUILD_DLL", "-shared")
 WINDOWS_SHARED = ("-DHC_BUILD_DLL", "-shared", "-static-libgcc")
@@ -100,7 +104,8 @@ def flags(target: str, *, sanitize: bool = False) -> list[str]:
         if sanitize:
             raise BuildError("sanitizers are only supported for the linux target", field="sanitize")
         return [*WARNINGS, *OPTIMIZE, *WINDOWS_SHARED, *(WINDOWS32_FLOAT if target == "windows32" else ())]
-    return [*WARNINGS, *(("-O1",) if sanitize else OPTIMIZE), *LINUX_SHARED, *(SANITIZE if sanitize else ())]
+    return [*WARNINGS, *(("-O1",) if sanitize else (*OPTIMIZE, *LINUX_LTO)), *LINUX_SHARED,
+            *(SANITIZE if sanitize else ())]
 
 
 def _inputs(src_dir: Path, lab_include: Path) -> tuple[list[Path], list[Path]]:
@@ -210,7 +215,7 @@ windows: {LIBRARY_NAMES["windows"]}
 windows32: {dll32}
 
 {LIBRARY_NAMES["linux"]}: $(SOURCES) $(HEADERS)
-\t$(CC) $(CFLAGS) {join(LINUX_SHARED)} -I. -I$(LAB_INCLUDE) -o $@ $(SOURCES) -lm
+\t$(CC) $(CFLAGS) {join(LINUX_LTO)} {join(LINUX_SHARED)} -I. -I$(LAB_INCLUDE) -o $@ $(SOURCES) -lm
 
 {LIBRARY_NAMES["windows"]}: $(SOURCES) $(HEADERS)
 \t$(MINGW_CC) $(CFLAGS) {join(WINDOWS_SHARED)} -I. -I$(LAB_INCLUDE) -o $@ $(SOURCES)
