@@ -39,6 +39,7 @@ import numpy as np
 from numba import njit
 from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance
 
+from generator.oi_stream import encode_frames
 from sim.borrow import borrowed
 from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
 from sim.contacts import ray_cast, resolve_xy, touch_scan
@@ -75,6 +76,132 @@ def _timed_batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n
         if running == 0:
             return k + 1, 0, 0
     return ticks, running, 0
+
+
+@njit
+def _timed_stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out_p: int, status_p: int,
+                       n: int, records: np.ndarray, frames: np.ndarray, left: np.ndarray, right: np.ndarray,
+                       phases: np.ndarray, states: np.ndarray, active: np.ndarray, segs: np.ndarray,
+                       bounds: np.ndarray, index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray,
+                       worlds: np.ndarray, world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray,
+                       row0: int, rec: np.ndarray, presses: np.ndarray, tick0: int, pose: np.ndarray,
+                       row_step: int, ticks: int, split: np.ndarray) -> tuple[int, int, int]:
+    """generator.controller._stream_loop with the time-stamp counter read around its three parts:
+    ``split[0]`` the frame encoding, ``split[1]`` the C stream entry (parser and step), ``split[2]``
+    ``advance`` (the instrumented copy), from ``split[3]`` on that copy's sections."""
+    records, frames = borrowed(records), borrowed(frames)
+    states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
+    phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
+    segs, bounds, index, ramps = borrowed(segs), borrowed(bounds), borrowed(index), borrowed(ramps)
+    cfg, worlds, faults, presses = borrowed(cfg), borrowed(worlds), borrowed(faults), borrowed(presses)
+    world_of = borrowed(world_of)
+    running = 0
+    for k in range(ticks):
+        c0 = _cycles()
+        encode_frames(records, frames)
+        c1 = _cycles()
+        code = step(cs, rec_p, frames_p, mask_p, out_p, status_p, n)
+        c2 = _cycles()
+        if code != 0:
+            return k, running, code
+        running = timed_advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
+                                world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose,
+                                split[3:])
+        c3 = _cycles()
+        split[0] += c1 - c0
+        split[1] += c2 - c1
+        split[2] += c3 - c2
+        if running == 0:
+            return k + 1, 0, 0
+    return ticks, running, 0
+
+
+def single_mission(seed: int, duration: float) -> None:
+    """Where the CPU time of one NHC1 mission goes as ``benchmarks/step_speed.py`` figure 3 runs it
+    (``run_missions`` with one C controller: the Open Interface stream path, CController.via_stream),
+    per tick: building the simulator, the noise refills, the Python between kernel calls, and the loop
+    kernel split by the time-stamp counter between the frame encoding, the C stream entry and the
+    sections of ``advance``. Checked state for state against the plain loop."""
+    from pathlib import Path
+
+    from generator.controller import _kernel_entries
+    from sim.faults import NoiseSource
+    from sim.kinematics import S_ENDT
+
+    world = load_world("nhc1")
+    refill_cpu = [0.0]
+    plain_refill = NoiseSource.refill
+
+    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
+        t = time.process_time()
+        plain_refill(self, alive, blocks)
+        refill_cpu[0] += time.process_time() - t
+
+    for warm in (True, False):
+        controller = create_controller("c", n=1)  # made before the clock starts, as step_speed.py does
+        refill_cpu[0] = 0.0
+        NoiseSource.refill = timed_refill  # type: ignore[method-assign]
+        try:
+            t0 = time.process_time()
+            sim = Simulator(world, seeds=[seed], faults="thesis", max_time=5.0 if warm else duration)
+            t1 = time.process_time()
+            setup_refill = refill_cpu[0]
+            split = np.zeros(4 + len(SECTIONS))
+            kernel_cpu = 0.0
+            # CController.step_closed_loop (stream path) and Simulator.step_many, with the kernel timed
+            controller._bind(sim.inputs, sim.active)
+            _, stream = _kernel_entries(Path(controller.library._name))
+            encoder = controller._encoder
+            assert encoder is not None
+            args = (stream, controller.instances.ctypes.data, sim.inputs.ctypes.data,
+                    encoder.frames.ctypes.data, sim.active.ctypes.data, controller.outputs.ctypes.data,
+                    controller._status.ctypes.data, 1, *encoder.kernel_args, controller._left,
+                    controller._right, controller._phase)
+            while sim.running:
+                noise = sim.noise
+                row0 = noise.take(sim.active, max(1, NOISE_ROBOT_BLOCKS // max(1, sim.running)))
+                k0 = time.process_time()
+                done, running, code = _timed_stream_loop(*args, sim.state, sim.active, *sim.world_arrays(),
+                                                         sim.fault_array, noise.block, row0, sim.inputs,
+                                                         sim.presses, sim.tick, sim._pose, 1,
+                                                         noise.size - row0, split)
+                kernel_cpu += time.process_time() - k0
+                if code != 0:
+                    raise SystemExit(f"the C parser rejected a frame (status {code})")
+                noise.row = row0 + done
+                sim.tick += done
+                sim.running = running
+            total = time.process_time() - t0
+        finally:
+            NoiseSource.refill = plain_refill  # type: ignore[method-assign]
+    check = Simulator(world, seeds=[seed], faults="thesis", max_time=duration)
+    plain = create_controller("c", n=1)
+    while check.running:
+        plain.step_closed_loop(check)
+    if not np.array_equal(check.state, sim.state):
+        raise SystemExit("benchmarks/step_sections.py no longer matches sim.engine.advance")
+    ticks = int(sim.state[0, S_ENDT])
+    ns = 1e9 / ticks
+    refill = refill_cpu[0] - setup_refill
+    python = total - (t1 - t0) - refill - kernel_cpu
+    overhead = cycles_overhead(100_000)
+    scale = kernel_cpu / split[:3].sum()
+    encode, c_step = (max(split[k] - overhead * ticks, 0.0) for k in (0, 1))
+    sections = np.maximum(split[3:3 + len(SECTIONS)] - overhead * ticks, 0.0)
+    reads = split[:3].sum() - encode - c_step - sections.sum()
+    rows = [("whole mission (CPU of the process; the controller made before)", total),
+            ("  building the simulator (incl. first noise block)", t1 - t0),
+            ("  noise refills (Python: NoiseSource.refill, one kernel call)", refill),
+            ("  Python between kernel calls", python),
+            ("  loop kernel: OI frame encoding (encode_frames)", encode * scale),
+            ("  loop kernel: C hc_stream_step_batch (parser, conversion, step)", c_step * scale),
+            ("  loop kernel: advance", sections.sum() * scale)]
+    rows += [(f"    {name}", part * scale) for name, part in zip(SECTIONS, sections, strict=True)]
+    rows += [("  loop kernel: the profile's counter reads (absent from a plain run)", reads * scale)]
+    print(f"one NHC1 mission (seed {seed}, C through the OI stream, thesis faults, {duration:g} s): {ticks} "
+          f"ticks, {ticks / total / 1e6:.2f} M ticks/s; ns per tick:")
+    for name, cpu in rows:
+        print(f"  {name:<70} {cpu * ns:8.1f}")
 
 
 def end_to_end(robots: int, duration: float, generated: bool) -> None:
@@ -398,7 +525,13 @@ def main() -> int:
     ap.add_argument("--generated", action="store_true",
                     help="each robot in its own generated world, one multi-world batch (only the whole "
                          "step, the C step and the noise are timed)")
+    ap.add_argument("--single", type=int, metavar="SEED",
+                    help="only the end-to-end split of one NHC1 mission with this seed through the OI stream "
+                         "(step_speed.py figure 3 runs seed 3 for 600 s: --single 3 --time 600)")
     args = ap.parse_args()
+    if args.single is not None:
+        single_mission(args.single, args.time)
+        return 0
     end_to_end(args.robots, args.time, args.generated)
     sim, controller, keep = record(args.robots, args.at, args.generated)
     states = np.ascontiguousarray(sim.state[keep])
