@@ -23,7 +23,9 @@ called ``--reps`` times over all of them in a numba loop (so only the piece itse
 * the 3-D frame, the referee (phase and motion).
 
 The parts do not add up exactly to the whole (loop and call overhead, branches the recorded states do
-not take). Figures are printed, never asserted. Run: ``python benchmarks/step_profile.py``.
+not take). Figures are printed, never asserted. Run: ``python benchmarks/step_profile.py``;
+``--single SEED --time S``: only the end-to-end split of one NHC1 mission through the OI stream
+(``benchmarks/step_speed.py`` figure 3 is ``--single 3 --time 600``).
 """
 
 from __future__ import annotations
