@@ -99,11 +99,21 @@ _PLAN = _gather_plan()
 
 
 @njit(cache=True, inline="always")
-def _be16(f: np.ndarray, at: int, value: int) -> None:
-    """``value``'s low 16 bits big-endian at ``f[at]``, ``f[at + 1]`` (two's complement for negatives)."""
+def _be16(f: np.ndarray, at: int, value: int) -> int:
+    """``value``'s low 16 bits big-endian at ``f[at]``, ``f[at + 1]`` (two's complement for negatives);
+    returns the sum of the two bytes (for the checksum)."""
     v = value & 0xFFFF
     f[at] = v >> 8
     f[at + 1] = v & 0xFF
+    return (v >> 8) + (v & 0xFF)
+
+
+@njit(cache=True, inline="always")
+def _put(f: np.ndarray, at: int, value: int) -> int:
+    """The byte ``value`` at ``f[at]``; returns it (for the checksum)."""
+    b = value & 0xFF
+    f[at] = b
+    return b
 
 
 @njit(cache=True, inline="always")
@@ -115,49 +125,48 @@ def _flag(value: int, weight: int) -> int:
 def encode_frames(records: np.ndarray, frames: np.ndarray) -> None:
     """Fill ``frames`` (n, 56) from the INPUTS_DTYPE ``records`` (n,); bytes no field maps to
     (packets 15, 16) are left as they are (zero in a fresh buffer). Written out packet by packet, as
-    ``hc_parse_group6`` reads them: the same bytes as the table-driven :func:`encode_plan`, in a
-    seventh of the time (~15 ns per frame, where the tables cost ~100 ns, a seventh of a one-robot tick)."""
+    ``hc_parse_group6`` reads them, the checksum summed from the bytes as they are written: the same
+    bytes as the table-driven :func:`encode_plan`, ~20 ns per frame where the tables passed as
+    arguments cost ~100 ns (a seventh of a one-robot tick)."""
     for i in range(records.shape[0]):
         r, f = records[i], frames[i]
         f[0], f[1], f[2] = FRAME_HEADER, FRAME_COUNT, FRAME_PACKET_ID
-        f[3] = (_flag(r.bumpRight, 1) | _flag(r.bumpLeft, 2) | _flag(r.wheeldropRight, 4)  # 7
-                | _flag(r.wheeldropLeft, 8) | _flag(r.wheeldropCaster, 16))
-        f[4] = _flag(r.wall, 1)  # 8
-        f[5] = _flag(r.cliffLeft, 1)  # 9
-        f[6] = _flag(r.cliffFrontLeft, 1)  # 10
-        f[7] = _flag(r.cliffFrontRight, 1)  # 11
-        f[8] = _flag(r.cliffRight, 1)  # 12
-        f[9] = _flag(r.virtualWall, 1)  # 13
-        f[10] = r.overcurrents  # 14; 15, 16 unused
-        f[13] = r.infrared  # 17
-        f[14] = _flag(r.play, 1) | _flag(r.advance, 4)  # 18
-        _be16(f, 15, r.distance)  # 19
-        _be16(f, 17, r.angle)  # 20
-        f[19] = r.chargingState  # 21
-        _be16(f, 20, r.voltage)  # 22
-        _be16(f, 22, r.current)  # 23
-        f[24] = r.batteryTemperature & 0xFF  # 24
-        _be16(f, 25, r.batteryCharge)  # 25
-        _be16(f, 27, r.batteryCapacity)  # 26
-        _be16(f, 29, r.wallSignal)  # 27
-        _be16(f, 31, r.cliffLeftSignal)  # 28
-        _be16(f, 33, r.cliffFrontLeftSignal)  # 29
-        _be16(f, 35, r.cliffFrontRightSignal)  # 30
-        _be16(f, 37, r.cliffRightSignal)  # 31
-        f[39] = r.cargoBayDigitalInputs  # 32
-        _be16(f, 40, r.cargoBayAnalogSignal)  # 33
-        f[42] = r.chargingSourcesAvailable  # 34
-        f[43] = r.oiMode  # 35
-        f[44] = r.songNumber  # 36
-        f[45] = r.songPlaying  # 37
-        f[46] = r.numberOfStreamPackets  # 38
-        _be16(f, 47, r.requestedVelocity)  # 39
-        _be16(f, 49, r.requestedRadius)  # 40
-        _be16(f, 51, r.requestedRightVelocity)  # 41
-        _be16(f, 53, r.requestedLeftVelocity)  # 42
-        total = 0
-        for k in range(FRAME_SIZE - 1):
-            total += int(f[k])  # a Python int: uint8 arithmetic would wrap without numba
+        total = FRAME_HEADER + FRAME_COUNT + FRAME_PACKET_ID + int(f[11]) + int(f[12])  # 15, 16 as they are
+        total += _put(f, 3, _flag(r.bumpRight, 1) | _flag(r.bumpLeft, 2) | _flag(r.wheeldropRight, 4)
+                      | _flag(r.wheeldropLeft, 8) | _flag(r.wheeldropCaster, 16))  # 7
+        total += _put(f, 4, _flag(r.wall, 1))  # 8
+        total += _put(f, 5, _flag(r.cliffLeft, 1))  # 9
+        total += _put(f, 6, _flag(r.cliffFrontLeft, 1))  # 10
+        total += _put(f, 7, _flag(r.cliffFrontRight, 1))  # 11
+        total += _put(f, 8, _flag(r.cliffRight, 1))  # 12
+        total += _put(f, 9, _flag(r.virtualWall, 1))  # 13
+        total += _put(f, 10, r.overcurrents)  # 14; 15, 16 unused
+        total += _put(f, 13, r.infrared)  # 17
+        total += _put(f, 14, _flag(r.play, 1) | _flag(r.advance, 4))  # 18
+        total += _be16(f, 15, r.distance)  # 19
+        total += _be16(f, 17, r.angle)  # 20
+        total += _put(f, 19, r.chargingState)  # 21
+        total += _be16(f, 20, r.voltage)  # 22
+        total += _be16(f, 22, r.current)  # 23
+        total += _put(f, 24, r.batteryTemperature)  # 24
+        total += _be16(f, 25, r.batteryCharge)  # 25
+        total += _be16(f, 27, r.batteryCapacity)  # 26
+        total += _be16(f, 29, r.wallSignal)  # 27
+        total += _be16(f, 31, r.cliffLeftSignal)  # 28
+        total += _be16(f, 33, r.cliffFrontLeftSignal)  # 29
+        total += _be16(f, 35, r.cliffFrontRightSignal)  # 30
+        total += _be16(f, 37, r.cliffRightSignal)  # 31
+        total += _put(f, 39, r.cargoBayDigitalInputs)  # 32
+        total += _be16(f, 40, r.cargoBayAnalogSignal)  # 33
+        total += _put(f, 42, r.chargingSourcesAvailable)  # 34
+        total += _put(f, 43, r.oiMode)  # 35
+        total += _put(f, 44, r.songNumber)  # 36
+        total += _put(f, 45, r.songPlaying)  # 37
+        total += _put(f, 46, r.numberOfStreamPackets)  # 38
+        total += _be16(f, 47, r.requestedVelocity)  # 39
+        total += _be16(f, 49, r.requestedRadius)  # 40
+        total += _be16(f, 51, r.requestedRightVelocity)  # 41
+        total += _be16(f, 53, r.requestedLeftVelocity)  # 42
         f[FRAME_SIZE - 1] = (256 - total % 256) % 256
 
 
