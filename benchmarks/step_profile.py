@@ -80,6 +80,10 @@ def _timed_batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n
     return ticks, running, 0
 
 
+#: inlined as generator.controller._stream_loop inlines advance (sim.engine.advance_inlined)
+_timed_advance_inlined = njit(inline="always")(timed_advance.py_func)
+
+
 @njit
 def _timed_stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out_p: int, status_p: int,
                        n: int, records: np.ndarray, frames: np.ndarray, left: np.ndarray, right: np.ndarray,
@@ -106,9 +110,9 @@ def _timed_stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: in
         c2 = _cycles()
         if code != 0:
             return k, running, code
-        running = timed_advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
-                                world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose,
-                                split[3:])
+        running = _timed_advance_inlined(states, active, left, right, phases, segs, bounds, index, ramps, cfg,
+                                         worlds, world_of, faults, noise, row0 + k * row_step, rec, presses,
+                                         tick0 + k, pose, split[3:])
         c3 = _cycles()
         split[0] += c1 - c0
         split[1] += c2 - c1

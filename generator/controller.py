@@ -22,7 +22,7 @@ from generator.c_layout import OUTPUTS_DTYPE
 from generator.oi_stream import STATUS_MESSAGES, FrameEncoder, StreamError, encode_frames
 from hillclimb.errors import BuildError, GenerationError, SimulationError
 from sim.borrow import borrowed
-from sim.engine import Simulator, advance
+from sim.engine import Simulator, advance, advance_inlined
 from sim.interface import INPUTS_DTYPE
 from statecharts.loader import load_chart
 from statecharts.model import ChartModel
@@ -113,15 +113,18 @@ def _batch_loop(step: Any, cs: int, rec_p: int, mask_p: int, out_p: int, n: int,
 @njit(cache=True)
 def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out_p: int, status_p: int,
                  n: int, records: np.ndarray, frames: np.ndarray, left: np.ndarray, right: np.ndarray,
-                 phases: np.ndarray,
-                 states: np.ndarray, active: np.ndarray, segs: np.ndarray, bounds: np.ndarray,
+                 phases: np.ndarray, states: np.ndarray, active: np.ndarray, segs: np.ndarray,
+                 bounds: np.ndarray,
                  index: np.ndarray, ramps: np.ndarray, cfg: np.ndarray, worlds: np.ndarray,
                  world_of: np.ndarray, faults: np.ndarray, noise: np.ndarray, row0: int, rec: np.ndarray,
                  presses: np.ndarray, tick0: int, pose: np.ndarray, row_step: int,
                  ticks: int) -> tuple[int, int, int]:
     """As :func:`_batch_loop` through Open Interface frames and ``hc_stream_step_batch``; stops before
     advancing a tick whose frame the C parser rejected. The arrays are borrowed (sim.borrow: the
-    caller holds them), so the calls and row views inside make no reference counting."""
+    caller holds them), so the calls and row views inside make no reference counting. ``advance`` is
+    inlined (sim.engine.advance_inlined): this loop runs single missions, where the call's ~110 ns
+    was a sixth of a tick (a batch pays it once for all robots, so _batch_loop keeps the call and
+    its shorter compile)."""
     records, frames = borrowed(records), borrowed(frames)
     states, active, left, right = borrowed(states), borrowed(active), borrowed(left), borrowed(right)
     phases, noise, rec, pose = borrowed(phases), borrowed(noise), borrowed(rec), borrowed(pose)
@@ -134,8 +137,9 @@ def _stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: int, out
         code = step(cs, rec_p, frames_p, mask_p, out_p, status_p, n)
         if code != 0:
             return k, running, code
-        running = advance(states, active, left, right, phases, segs, bounds, index, ramps, cfg, worlds,
-                          world_of, faults, noise, row0 + k * row_step, rec, presses, tick0 + k, pose)
+        running = advance_inlined(states, active, left, right, phases, segs, bounds, index, ramps, cfg,
+                                  worlds, world_of, faults, noise, row0 + k * row_step, rec, presses,
+                                  tick0 + k, pose)
         if running == 0:
             return k + 1, 0, 0
     return ticks, running, 0

@@ -327,6 +327,15 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
     return running
 
 
+#: :func:`advance` inlined into the calling kernel (numba IR inlining), for the loops that call it once
+#: per tick (generator.controller): a call of the plain kernel passes its 19 arrays as ~150 scalars
+#: and cost ~110 ns (measured on a finished robot: 136 ns, inlined 8 ns), which a one-robot tick pays
+#: in full and a batch once for all its robots. The same code, so the same results; only callers
+#: compiled with it pay the extra compile time. Not cached itself (never called from Python; its
+#: callers are cached), so it shares no cache index with ``advance``
+advance_inlined = njit(inline="always")(advance.py_func)
+
+
 class Simulator:
     """``n`` robots in one world, or each in its own world, stepped in lockstep. Use :meth:`step`
     once per control period after the controller.
