@@ -71,7 +71,7 @@ def heading_cs(state: np.ndarray) -> tuple[float, float]:
     return c, s
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def frame(state: np.ndarray, ramps: np.ndarray, out: np.ndarray) -> tuple[float, float]:
     """Write the 3-D pose into ``out`` (4, 3): position, forward, left, up (world, unit vectors);
     returns the cosine and sine of the heading."""
