@@ -53,6 +53,9 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
     # warm-up (compilation excluded): the batch path (n > 1) and the single mission's OI stream path
     run_missions(nhc1, create_controller("c", n=2), seeds=[1, 2], faults="thesis", max_time=5.0)
     run_missions(nhc1, create_controller("c", n=1), seeds=[1], faults="thesis", max_time=5.0)
+    # and the plain step the sismic mission takes (a cold numba cache compiled it inside figure 3's
+    # sismic time: 23 s instead of ~1.7 s, a 1 166x "speed-up" that was compilation)
+    run_missions(nhc1, create_controller("sismic", n=1), seeds=[1], faults="thesis", max_time=1.0)
     if _multi_world():
         run_missions([nhc1, generate_world(seed=0)], create_controller("c", n=2), seeds=[1, 2],
                      faults="thesis", max_time=5.0)
