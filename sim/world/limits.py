@@ -105,13 +105,18 @@ def ramp_clearance(world: World) -> float:
     """
     if world.hill() is None:
         raise WorldError("the world has no hill ramp, so no clearance is measured", field="boxes")
-    best = 0.0
-    for k in range(1, int(round(CLEARANCE_MAX / CLEARANCE_STEP)) + 1):
-        margin = k * CLEARANCE_STEP
-        if not ramp_top_reachable(world, step=0.02, radius=ROBOT_RADIUS + margin):
-            break  # a larger disc fits nowhere a smaller one did not
-        best = margin
-    return round(best, 3)
+    # a larger disc fits nowhere a smaller one did not (the free set only shrinks), so the largest
+    # fitting step count is found by bisection: 5 reachability checks instead of up to 20
+    lo, hi = 0, int(round(CLEARANCE_MAX / CLEARANCE_STEP))  # lo fits (by definition), hi unknown
+    if ramp_top_reachable(world, step=0.02, radius=ROBOT_RADIUS + hi * CLEARANCE_STEP):
+        return round(hi * CLEARANCE_STEP, 3)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if ramp_top_reachable(world, step=0.02, radius=ROBOT_RADIUS + mid * CLEARANCE_STEP):
+            lo = mid
+        else:
+            hi = mid
+    return round(lo * CLEARANCE_STEP, 3)
 
 
 def _grid_path(
