@@ -16,11 +16,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sqlite3
 import statistics
 from collections import Counter
 from functools import cache
 
+from hillclimb.errors import WorldError
 from hillclimb.experiments.statistics import wilson_interval
 from sim.world.builtin import load_world
 from sim.world.generate import generate_world
@@ -48,7 +50,12 @@ def limit_seconds(label: str) -> float:
 
 @cache
 def clearance_of(label: str) -> float:
-    return ramp_clearance(world_of(label))
+    """The ramp clearance of a row's world; NaN (in no band) for a world without a hill ramp (mesh
+    terrain), which ``ramp_clearance`` refuses."""
+    try:
+        return ramp_clearance(world_of(label))
+    except WorldError:
+        return math.nan
 
 
 def clearance_table(groups: dict[tuple[str, str], list[tuple[str, str, float]]]) -> None:
