@@ -35,6 +35,8 @@ import ctypes
 import math
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
@@ -122,6 +124,27 @@ def _timed_stream_loop(step: Any, cs: int, rec_p: int, frames_p: int, mask_p: in
     return ticks, running, 0
 
 
+@contextmanager
+def timed_refills() -> Iterator[list[float]]:
+    """While the block runs, ``NoiseSource.refill`` (the Python side of the noise refills) is timed:
+    the CPU seconds it took so far are in the yielded list's one item."""
+    from sim.faults import NoiseSource
+
+    cpu = [0.0]
+    plain = NoiseSource.refill
+
+    def timed(self: NoiseSource, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
+        t = time.process_time()
+        plain(self, alive, blocks)
+        cpu[0] += time.process_time() - t
+
+    NoiseSource.refill = timed  # type: ignore[method-assign]
+    try:
+        yield cpu
+    finally:
+        NoiseSource.refill = plain  # type: ignore[method-assign]
+
+
 def single_mission(seed: int, duration: float) -> None:
     """Where the CPU time of one NHC1 mission goes as ``benchmarks/step_speed.py`` figure 3 runs it
     (``run_missions`` with one C controller: the Open Interface stream path, CController.via_stream),
@@ -131,23 +154,12 @@ def single_mission(seed: int, duration: float) -> None:
     from pathlib import Path
 
     from generator.controller import _kernel_entries
-    from sim.faults import NoiseSource
     from sim.kinematics import S_ENDT
 
     world = load_world("nhc1")
-    refill_cpu = [0.0]
-    plain_refill = NoiseSource.refill
-
-    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
-        t = time.process_time()
-        plain_refill(self, alive, blocks)
-        refill_cpu[0] += time.process_time() - t
-
     for warm in (True, False):
         controller = create_controller("c", n=1)  # made before the clock starts, as step_speed.py does
-        refill_cpu[0] = 0.0
-        NoiseSource.refill = timed_refill  # type: ignore[method-assign]
-        try:
+        with timed_refills() as refill_cpu:
             t0 = time.process_time()
             sim = Simulator(world, seeds=[seed], faults="thesis", max_time=5.0 if warm else duration)
             t1 = time.process_time()
@@ -178,8 +190,6 @@ def single_mission(seed: int, duration: float) -> None:
                 sim.tick += done
                 sim.running = running
             total = time.process_time() - t0
-        finally:
-            NoiseSource.refill = plain_refill  # type: ignore[method-assign]
     check = Simulator(world, seeds=[seed], faults="thesis", max_time=duration)
     plain = create_controller("c", n=1)
     while check.running:
@@ -219,23 +229,12 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
     from pathlib import Path
 
     from generator.controller import _kernel_entries
-    from sim.faults import NoiseSource
     from sim.kinematics import S_ENDT
     from sim.world.generate import generate_world
 
     world: Any = [generate_world(seed=s) for s in range(robots)] if generated else load_world("nhc1")
-    refill_cpu = [0.0]
-    plain_refill = NoiseSource.refill
-
-    def timed_refill(self: NoiseSource, alive: np.ndarray | None = None, blocks: int | None = None) -> None:
-        t = time.process_time()
-        plain_refill(self, alive, blocks)
-        refill_cpu[0] += time.process_time() - t
-
     for warm in (True, False):
-        refill_cpu[0] = 0.0
-        NoiseSource.refill = timed_refill  # type: ignore[method-assign]
-        try:
+        with timed_refills() as refill_cpu:
             t0 = time.process_time()
             sim = Simulator(world, seeds=list(range(robots)), faults="thesis",
                             max_time=5.0 if warm else duration)
@@ -263,8 +262,6 @@ def end_to_end(robots: int, duration: float, generated: bool) -> None:
                 sim.tick += done
                 sim.running = running
             total = time.process_time() - t0
-        finally:
-            NoiseSource.refill = plain_refill  # type: ignore[method-assign]
     # the instrumented copy must be advance: the same batch through the toolkit's own loop
     check = Simulator(world, seeds=list(range(robots)), faults="thesis", max_time=duration)
     plain = create_controller("c", n=robots)
