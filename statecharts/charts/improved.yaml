@@ -56,6 +56,9 @@ statechart:
     AVOID_TURN: int = 30  # deg turned away from an obstacle [1, 179] (thesis 3.3.2: 60; third round: a detour of AVOID_DRIVE then moves the robot 10 cm sideways, not 17 cm, and finds the gaps beside boxes that leave under 3 cm to spare)
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
+    AVOID_FAN: bool = True  # a bump during an avoid drive (no edge met yet) turns AVOID_TURN further than the last avoid turn, the other way: the detour tries headings -1, +1, -2, +2, -3 AVOID_TURN round the blocked one (false: it swung back to the heading just bumped, the fourth round) (fifth round)
+    AVOID_FAN_MAX: int = 150  # deg, the largest fan turn: with AVOID_TURN 30 the fan reaches 90 deg off the blocked heading (90: 60 deg, fewer climbs passed) [1, 170]
+    AVOID_GIVE_UP: bool = True  # GIVE_UP counts bumps in the avoid drive too (false: only in Drive Up, the fourth round) (fifth round)
     WALL_FOLLOW: bool = True  # a wall met after FOLLOW_EVERY grid turns is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
     FOLLOW_DISTANCE: int = 9500  # mm followed along a wall before the grid chooses again [1, 100000] (8000 before the fourth round's tune)
     FOLLOW_SPEED: int = 275  # mm/s, outer wheel while following [1, 500] (250 before the fourth round's tune)
@@ -877,7 +880,7 @@ statechart:
                   # now on (the thesis drove its 200 mm blind, off the ramp's side)
                   - target: Up Avoid Backup
                     guard: AVOID_CLIFFS and (cliffLeft or cliffFrontLeft)
-                    priority: 3
+                    priority: 4
                     action: |
                       avoid_sign = -1
                       prefer = -1
@@ -886,13 +889,25 @@ statechart:
                       avoid_drive = EDGE_DRIVE
                   - target: Up Avoid Backup
                     guard: AVOID_CLIFFS and (cliffRight or cliffFrontRight)
-                    priority: 2
+                    priority: 3
                     action: |
                       avoid_sign = 1
                       prefer = 1
                       d0 = netDistance
                       avoid_turn = AVOID_TURN
                       avoid_drive = EDGE_DRIVE
+                  # change AVOID_GIVE_UP: GIVE_UP counts the bumps of the avoid drive too - a detour that
+                  # bumps at every heading never reaches Drive Up's check (with AVOID_FAN at a decoy's
+                  # backstop: 3 400 s of avoid turns, design world 2030)
+                  - target: Turn Down
+                    guard: AVOID_GIVE_UP and GIVE_UP > 0 and (bumpLeft or bumpRight) and climb_bumps + 1 >= GIVE_UP
+                    priority: 2
+                    action: |
+                      retreat = True
+                      down_angle = wrap180(up_angle + 180.0)
+                      turn_sign = turn_direction(down_angle, netAngle)
+                      prefer = 0
+                      esc = 0
                   # another obstacle while avoiding: further the way an edge said (an edge on one side
                   # and a box ahead: go round the box on its other side), else the other way
                   - target: Up Avoid Backup
@@ -905,7 +920,12 @@ statechart:
                       if prefer != 0:
                           avoid_sign = prefer
                       d0 = netDistance
-                      avoid_turn = AVOID_TURN
+                      # change AVOID_FAN: not back to the heading just bumped (design 13052: 30 bumps
+                      # swinging between two blocked headings 30 deg apart, then given up on the hill)
+                      if AVOID_FAN and prefer == 0 and AVOID_GROW == 0:
+                          avoid_turn = min(avoid_turn + AVOID_TURN, AVOID_FAN_MAX)
+                      else:
+                          avoid_turn = AVOID_TURN
                       avoid_drive = AVOID_DRIVE + AVOID_GROW * esc
                       esc = min(esc + 1, 5)
                   - target: Turn Up
