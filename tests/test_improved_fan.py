@@ -6,7 +6,9 @@ scripted inputs under sismic (tests/chart_bench.py, as tests/test_improved_recov
   blocked one, each turn at most AVOID_FAN_MAX; AVOID_FAN=false swings back to the heading just bumped
   (design world 13052: 30 bumps between two blocked headings, then the hill given up);
 - AVOID_GIVE_UP: GIVE_UP counts the bumps of the avoid drive too, so a detour that bumps at every
-  heading (a decoy's backstop) backs down; AVOID_GIVE_UP=false checks only in Drive Up.
+  heading (a decoy's backstop) backs down; AVOID_GIVE_UP=false checks only in Drive Up;
+- AVOID_EDGES: a cliff sensor read while backing up or turning in a detour sets the side to avoid by
+  (and so ends the fan), as an edge met in the avoid drive does; AVOID_EDGES=false ignores it there.
 """
 
 from __future__ import annotations
@@ -111,3 +113,41 @@ def test_avoid_give_up_false_checks_only_in_drive_up() -> None:
         turn_until_drive(b)
         rebump(b)
     assert b.ctx["climb_bumps"] == 5 and b.ctx["retreat"] is False
+
+
+def test_avoid_edges_remembers_an_edge_seen_while_backing_up() -> None:
+    b = Bench(GIVE_UP="0")
+    climb_to_drive_up(b)
+    blocked = int(b.inputs["netAngle"][0])
+    assert b.tick(bumpLeft=1, bumpRight=1) == "Up Avoid Backup"
+    b.tick(bumpLeft=0, bumpRight=0, cliffFrontRight=1)  # the back-up passes a side edge on the right
+    assert b.ctx["prefer"] == 1
+    assert b.tick(cliffFrontRight=0, netDistance=int(b.inputs["netDistance"][0]) - 30) == "Up Avoid Turn"
+    assert turn_until_drive(b) == -30  # this turn was chosen before: CW, as the bump said
+    rebump(b)
+    # from now on away from the edge (CCW), AVOID_TURN at a time: no fan
+    assert turn_until_drive(b) == 30
+    rebump(b)
+    assert turn_until_drive(b) == 30
+    assert int(b.inputs["netAngle"][0]) - blocked == 30
+
+
+def test_avoid_edges_remembers_an_edge_seen_while_turning() -> None:
+    b = Bench(GIVE_UP="0")
+    climb_to_drive_up(b)
+    first_avoid(b)
+    assert b.tick(cliffLeft=1) == "Up Avoid Turn"  # the turn swings the left side over an edge
+    assert b.ctx["prefer"] == -1
+    b.tick(cliffLeft=0)
+
+
+def test_avoid_edges_false_keeps_fanning() -> None:
+    b = Bench(GIVE_UP="0", AVOID_EDGES="false")
+    climb_to_drive_up(b)
+    assert b.tick(bumpLeft=1, bumpRight=1) == "Up Avoid Backup"
+    b.tick(bumpLeft=0, bumpRight=0, cliffFrontRight=1)
+    assert b.ctx["prefer"] == 0
+    b.tick(cliffFrontRight=0, netDistance=int(b.inputs["netDistance"][0]) - 30)
+    assert turn_until_drive(b) == -30
+    rebump(b)
+    assert turn_until_drive(b) == 60

@@ -58,6 +58,7 @@ statechart:
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
     AVOID_FAN: bool = True  # a bump during an avoid drive (no edge met yet) turns AVOID_TURN further than the last avoid turn, the other way: the detour tries headings -1, +1, -2, +2, -3 AVOID_TURN round the blocked one (false: it swung back to the heading just bumped, the fourth round) (fifth round)
     AVOID_FAN_MAX: int = 150  # deg, the largest fan turn: with AVOID_TURN 30 the fan reaches 90 deg off the blocked heading (90: 60 deg, fewer climbs passed) [1, 170]
+    AVOID_EDGES: bool = True  # a cliff sensor read while backing up or turning in a detour sets the side to avoid by, as one met in the avoid drive does (false: only the avoid drive's, the fourth round) (fifth round)
     AVOID_GIVE_UP: bool = True  # GIVE_UP counts bumps in the avoid drive too (false: only in Drive Up, the fourth round) (fifth round)
     WALL_FOLLOW: bool = True  # a wall met after FOLLOW_EVERY grid turns is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
     FOLLOW_DISTANCE: int = 9500  # mm followed along a wall before the grid chooses again [1, 100000] (8000 before the fourth round's tune)
@@ -853,14 +854,26 @@ statechart:
                     action: a0 = netAngle
                   # change STALL_TICKS: a back-up blocked from behind (no odometry change) ends
                   # anyway; otherwise the robot pushes backwards for ever ('stuck', design world 92)
+                  # change AVOID_EDGES: an edge seen backing up or turning is remembered as one met in
+                  # the avoid drive is (holdout 19147: the front right sensor saw a decoy's side while
+                  # backing up, the next fan turn dropped the right wheel over it)
                   - guard: not play and netDistance == last_d
                     priority: -1
-                    action: stall = stall + 1
+                    action: |
+                      stall = stall + 1
+                      if AVOID_EDGES and (cliffRight or cliffFrontRight):
+                          prefer = 1
+                      if AVOID_EDGES and (cliffLeft or cliffFrontLeft):
+                          prefer = -1
                   - guard: not play and netDistance != last_d
                     priority: -1
                     action: |
                       stall = 0
                       last_d = netDistance
+                      if AVOID_EDGES and (cliffRight or cliffFrontRight):
+                          prefer = 1
+                      if AVOID_EDGES and (cliffLeft or cliffFrontLeft):
+                          prefer = -1
               - name: Up Avoid Turn
                 # thesis 3.3.3: turn away from the side it was seen on
                 on entry: |
@@ -870,6 +883,13 @@ statechart:
                   - target: Up Avoid Drive
                     guard: abs(wrap180(netAngle - a0)) >= avoid_turn
                     action: d0 = netDistance
+                  - guard: not play and AVOID_EDGES and (cliffLeft or cliffFrontLeft or cliffRight or cliffFrontRight)
+                    priority: -1
+                    action: |
+                      if AVOID_EDGES and (cliffRight or cliffFrontRight):
+                          prefer = 1
+                      if AVOID_EDGES and (cliffLeft or cliffFrontLeft):
+                          prefer = -1
               - name: Up Avoid Drive
                 # thesis 3.3.3: drive on
                 on entry: |

@@ -7,7 +7,7 @@ controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
 settings:
-  - {AVOID_FAN: false, AVOID_GIVE_UP: false}
+  - {AVOID_FAN: false, AVOID_GIVE_UP: false, AVOID_EDGES: false}
 worlds: [{generate: {seeds: [17001, 17201], family: mixed}}]
 seeds: 1
 faults: thesis

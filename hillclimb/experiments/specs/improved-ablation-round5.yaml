@@ -1,4 +1,5 @@
-# Issue 11, fifth round: the committed improved.yaml and each fifth-round change switched off, on 1 600
+# Issue 11, fifth round: the committed improved.yaml and each fifth-round change switched off (AVOID_FAN,
+# AVOID_GIVE_UP, AVOID_EDGES; the three together: the fourth round), on 1 600
 # DESIGN worlds (family mixed 2000-2599 and 3000-3999; [A, B] is half-open), never the held-out
 # 17001-17200; same faults, jitter and 3 600 s cap as the held-out specs.
 name: improved-ablation-round5
@@ -11,7 +12,8 @@ settings:
   - {AVOID_FAN: false}
   - {AVOID_GIVE_UP: false}
   - {AVOID_FAN_MAX: 90}
-  - {AVOID_FAN: false, AVOID_GIVE_UP: false}
+  - {AVOID_FAN: false, AVOID_GIVE_UP: false, AVOID_EDGES: false}
+  - {AVOID_EDGES: false}
 worlds: [{generate: {seeds: [2000, 2600], family: mixed}}, {generate: {seeds: [3000, 4000], family: mixed}}]
 seeds: 1
 faults: thesis
