@@ -35,6 +35,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -92,6 +93,38 @@ def wall_signal(gap: float) -> int:
 
 
 @njit(cache=True, inline="always")
+def _probes(r: Any, surf: int, terrain: bool, px: float, py: float, c: float, s: float, cfg: np.ndarray,
+            pose: np.ndarray, ramps: np.ndarray, missed: bool) -> None:
+    """The cliff signals and flags and the wheel-drop flags of record ``r`` from the depths below the
+    seven probe points (a ramp, or mesh terrain, under the robot)."""
+    for k in range(4):
+        fk, lk = CLIFF_F[k], CLIFF_L[k]
+        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
+        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
+        sig = int(math.floor(1500.0 * max(0.0, 1.0 - max(0.0, d) / 0.05) + 0.5))
+        flag = 1 if d > cfg[C_CLIFF] else 0
+        if k == 0:
+            r["cliffLeft"], r["cliffLeftSignal"] = flag, sig
+        elif k == 1:
+            r["cliffFrontLeft"], r["cliffFrontLeftSignal"] = flag, sig
+        elif k == 2:
+            r["cliffFrontRight"], r["cliffFrontRightSignal"] = flag, sig
+        else:
+            r["cliffRight"], r["cliffRightSignal"] = flag, sig
+    for k in range(3):
+        fk, lk = WHEEL_F[k], WHEEL_L[k]
+        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
+        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
+        flag = 1 if d > cfg[C_WDROP] and not missed else 0
+        if k == 0:
+            r["wheeldropLeft"] = flag
+        elif k == 1:
+            r["wheeldropRight"] = flag
+        else:
+            r["wheeldropCaster"] = flag
+
+
+@njit(cache=True, inline="always")
 def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: np.ndarray,
           ramps: np.ndarray, cfg: np.ndarray, faults: np.ndarray, noise: np.ndarray, rec: np.ndarray, i: int,
           play: int, advance: int, c: float, s: float) -> None:
@@ -128,32 +161,20 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     r["bumpLeft"] = 1 if left else 0
     r["bumpRight"] = 1 if right else 0
     # cliff sensors and wheel drops
-    for k in range(4):
-        fk, lk = CLIFF_F[k], CLIFF_L[k]
-        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
-        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
-        sig = int(math.floor(1500.0 * max(0.0, 1.0 - max(0.0, d) / 0.05) + 0.5))
-        flag = 1 if d > cfg[C_CLIFF] else 0
-        if k == 0:
-            r["cliffLeft"], r["cliffLeftSignal"] = flag, sig
-        elif k == 1:
-            r["cliffFrontLeft"], r["cliffFrontLeftSignal"] = flag, sig
-        elif k == 2:
-            r["cliffFrontRight"], r["cliffFrontRightSignal"] = flag, sig
-        else:
-            r["cliffRight"], r["cliffRightSignal"] = flag, sig
     missed = noise[6] < faults[F_WDROP]
-    for k in range(3):
-        fk, lk = WHEEL_F[k], WHEEL_L[k]
-        qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
-        d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
-        flag = 1 if d > cfg[C_WDROP] and not missed else 0
-        if k == 0:
-            r["wheeldropLeft"] = flag
-        elif k == 1:
-            r["wheeldropRight"] = flag
-        else:
-            r["wheeldropCaster"] = flag
+    if surf == 0 and not terrain:
+        # on the flat floor every probe reads depth 0 (drop_depth): the same values without the
+        # seven probe points (most robot-ticks; ~10 ns of the sensors)
+        sig = 1500  # round(1500 · max(0, 1 − 0 / 0.05))
+        flag = 1 if cfg[C_CLIFF] < 0.0 else 0
+        r["cliffLeft"], r["cliffLeftSignal"] = flag, sig
+        r["cliffFrontLeft"], r["cliffFrontLeftSignal"] = flag, sig
+        r["cliffFrontRight"], r["cliffFrontRightSignal"] = flag, sig
+        r["cliffRight"], r["cliffRightSignal"] = flag, sig
+        flag = 1 if cfg[C_WDROP] < 0.0 and not missed else 0
+        r["wheeldropLeft"], r["wheeldropRight"], r["wheeldropCaster"] = flag, flag, flag
+    else:
+        _probes(r, surf, terrain, px, py, c, s, cfg, pose, ramps, missed)
     # accelerometer: (own acceleration + g·z) in the body frame, in g
     af = state[S_ACCF]
     al = state[S_VLIN] * state[S_OMEGA]
