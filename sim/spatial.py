@@ -248,33 +248,37 @@ def ray_cells(index: np.ndarray, g: int, ox: float, oy: float, dx: float, dy: fl
     ``si, sj``, the ``t`` of the next x and y cell border and the ``t`` per cell along x and y."""
     h = 1 + g * G_HEAD
     nx, ny = int(index[h + G_NX]), int(index[h + G_NY])
-    cell = index[h + G_CELL]
+    cell, inv = index[h + G_CELL], index[h + G_INV]
     x0, y0 = index[h + G_X0], index[h + G_Y0]
     x1, y1 = x0 + nx * cell, y0 + ny * cell
+    # one division per axis, then products: every value here only picks cells and their borders, whose
+    # rounding (a few ulps, the same order as the divisions had) the grid's margin covers
+    rx = 1.0 / dx if dx != 0.0 else 0.0
+    ry = 1.0 / dy if dy != 0.0 else 0.0
     t0, t1 = 0.0, max_range
     if dx != 0.0:
-        ta, tb = (x0 - ox) / dx, (x1 - ox) / dx
+        ta, tb = (x0 - ox) * rx, (x1 - ox) * rx
         t0, t1 = max(t0, min(ta, tb)), min(t1, max(ta, tb))
     elif not x0 <= ox <= x1:
         t1 = -1.0
     if dy != 0.0:
-        ta, tb = (y0 - oy) / dy, (y1 - oy) / dy
+        ta, tb = (y0 - oy) * ry, (y1 - oy) * ry
         t0, t1 = max(t0, min(ta, tb)), min(t1, max(ta, tb))
     elif not y0 <= oy <= y1:
         t1 = -1.0
     px, py = ox + t0 * dx, oy + t0 * dy
-    i = min(nx - 1, max(0, int(math.floor((px - x0) / cell))))
-    j = min(ny - 1, max(0, int(math.floor((py - y0) / cell))))
+    i = min(nx - 1, max(0, int(math.floor((px - x0) * inv))))
+    j = min(ny - 1, max(0, int(math.floor((py - y0) * inv))))
     si = 1 if dx > 0.0 else -1
     sj = 1 if dy > 0.0 else -1
     if dx != 0.0:
-        tx = (x0 + (i + (1 if dx > 0.0 else 0)) * cell - ox) / dx
-        ddx = cell / abs(dx)
+        tx = (x0 + (i + (1 if dx > 0.0 else 0)) * cell - ox) * rx
+        ddx = cell * abs(rx)
     else:
         tx, ddx = math.inf, math.inf
     if dy != 0.0:
-        ty = (y0 + (j + (1 if dy > 0.0 else 0)) * cell - oy) / dy
-        ddy = cell / abs(dy)
+        ty = (y0 + (j + (1 if dy > 0.0 else 0)) * cell - oy) * ry
+        ddy = cell * abs(ry)
     else:
         ty, ddy = math.inf, math.inf
     return t0, t1, i, j, si, sj, tx, ty, ddx, ddy
