@@ -45,7 +45,7 @@ from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance
 
 from generator.oi_stream import encode_frames
 from sim.borrow import borrowed
-from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB
+from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB, C_TBOTH
 from sim.contacts import ray_cast, resolve_xy, touch_scan
 from sim.controllers import create_controller
 from sim.engine import NOISE_ROBOT_BLOCKS, Simulator, advance, wheels_on_ground
@@ -366,7 +366,7 @@ def _time_touch(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index:
             surf = int(st[S_SURF])
             c, s = math.cos(st[S_H]), math.sin(st[S_H])
             left, right, behind = touch_scan(st[S_U], st[S_V], c, s, segs, bounds[surf, 0], bounds[surf, 2],
-                                             cfg[C_BOTH], faults[F_BUMPR], index, 2 * surf)
+                                             cfg[C_BOTH], cfg[C_TBOTH], faults[F_BUMPR], index, 2 * surf)
             acc += left + right + behind
     return acc
 

@@ -19,7 +19,9 @@ ODOMETRY_MODES = ("thesis", "lab")
 # layout of the float64 settings vector the kernels read (see SimConfig.kernel_array)
 C_DT, C_SUB, C_VMAX, C_ACC, C_DECEL, C_MAXSTEP, C_CLIFF, C_WDROP, C_WTHR, C_ODO = range(10)
 C_BOTH, C_TOPZ, C_STUCKT, C_STUCKD, C_ENDFALSE, C_MAXTICKS = range(10, 16)
-C_SIZE = 16
+#: tan(C_BOTH) for the bumper scan's tests without atan2 (sim.contacts.touch_scan); NaN: none of them
+C_TBOTH = 16
+C_SIZE = 17
 
 
 @dataclass(frozen=True)
@@ -143,6 +145,7 @@ class SimConfig:
             self.max_step, self.cliff_depth, self.wheel_drop_depth, self.wall_threshold]
         out[C_ODO] = ODOMETRY_MODES.index(self.odometry)
         out[C_BOTH] = math.radians(self.bump_both_deg)
+        out[C_TBOTH] = math.tan(out[C_BOTH]) if 0.0 < out[C_BOTH] < 1.5 else math.nan
         out[[C_TOPZ, C_STUCKT, C_STUCKD]] = [self.top_zone, self.stuck_time, self.stuck_distance]
         out[C_ENDFALSE] = float(self.end_on_false_hill)
         out[C_MAXTICKS] = max_ticks

@@ -232,15 +232,21 @@ def ray_scan(ox: float, oy: float, dx: float, dy: float, segs: np.ndarray, lo: i
 
 @njit(cache=True, inline="always")
 def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: int, hi: int,
-               both_cone: float, behind_range: float, index: np.ndarray, g: int) -> tuple[bool, bool, bool]:
+               both_cone: float, both_tan: float, behind_range: float, index: np.ndarray,
+               g: int) -> tuple[bool, bool, bool]:
     """Bumpers from the contact directions (front half only; both within ``both_cone`` of straight
     ahead), and whether an obstacle is within ``behind_range`` of the rear half (thesis 4.4).
-    Segments ``lo:hi`` are all ``COLLIDE``."""
+    Segments ``lo:hi`` are all ``COLLIDE``. ``both_tan``: tan(both_cone), or NaN (every direction
+    then from its atan2)."""
     left = False
     right = False
     behind = False
     reach = BODY_RADIUS + max(BUMP_SLOP, behind_range)
     a, b, listed = disc_slot(index, g, px, py, reach)
+    # the classification without atan2 where it is certain: relative margins (1e-9 on the cone's
+    # tangent, 1e-6 from ±90°) far above atan2's and these products' rounding, and |fx| > 1e-100 (no
+    # subnormal products); atan2 decides the rest, as it did every contact
+    below, above = both_tan * (1.0 - 1e-9), both_tan * (1.0 + 1e-9)
     for j in range(a, b):
         k = int(index[j]) if listed else j
         if (px + reach < segs[k, 11] or px - reach > segs[k, 12] or py + reach < segs[k, 13]
@@ -250,7 +256,27 @@ def touch_scan(px: float, py: float, c: float, s: float, segs: np.ndarray, lo: i
         if d > reach:
             continue
         rx, ry = cx - px, cy - py
-        beta = math.atan2(-s * rx + c * ry, c * rx + s * ry)  # contact direction, CCW from forward
+        fx, fy = c * rx + s * ry, -s * rx + c * ry  # the contact in the body frame (x forward)
+        ay = abs(fy)
+        if fx < -1e-100 and -fx >= 1e-6 * ay:  # beyond 90° from forward
+            if d < BODY_RADIUS + behind_range:
+                behind = True
+            continue
+        if fx > 1e-100:
+            if d >= BODY_RADIUS + BUMP_SLOP:
+                if fx >= 1e-6 * ay:
+                    continue  # within 90° of forward, too far for a bumper
+            elif ay <= fx * below:  # within the cone
+                left = True
+                right = True
+                continue
+            elif ay >= fx * above and fx >= 1e-6 * ay:  # outside the cone, within 90°
+                if fy > 0.0:
+                    left = True
+                else:
+                    right = True
+                continue
+        beta = math.atan2(fy, fx)  # contact direction, CCW from forward
         if abs(beta) > 0.5 * math.pi:
             if d < BODY_RADIUS + behind_range:
                 behind = True

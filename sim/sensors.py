@@ -40,7 +40,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from sim.config import C_BOTH, C_CLIFF, C_ODO, C_WDROP, C_WTHR
+from sim.config import C_BOTH, C_CLIFF, C_ODO, C_TBOTH, C_WDROP, C_WTHR
 from sim.contacts import ray_cast, touch_scan
 from sim.kinematics import (
     S_ACCF,
@@ -149,7 +149,7 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     r["wall"] = 1 if signal > cfg[C_WTHR] else 0
     # bumpers
     left, right, behind = touch_scan(px, py, c, s, segs, bounds[surf, 0], bounds[surf, 2], cfg[C_BOTH],
-                                     faults[F_BUMPR], index, 2 * surf)
+                                     cfg[C_TBOTH], faults[F_BUMPR], index, 2 * surf)
     if terrain:
         t_left, t_right = terrain_bumps(cfg, px, py, c, s, cfg[C_BOTH])
         left, right = left or t_left, right or t_right

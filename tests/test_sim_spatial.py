@@ -49,8 +49,9 @@ def test_grid_queries_equal_full_scans(name: str, make: object) -> None:
             assert resolve_xy(px, py, segs, lo, coll_hi, mx, my, index, 2 * surf) == pushed
             hits += t < math.inf
             pushes += pushed[1] > 0
-            assert touch_scan(px, py, dx, dy, segs, lo, coll_hi, 0.3, 0.05, index, 2 * surf) == \
-                touch_scan(px, py, dx, dy, segs, lo, coll_hi, 0.3, 0.05, scan, 2 * surf)
+            cone = (0.3, math.tan(0.3))
+            assert touch_scan(px, py, dx, dy, segs, lo, coll_hi, *cone, 0.05, index, 2 * surf) == \
+                touch_scan(px, py, dx, dy, segs, lo, coll_hi, *cone, 0.05, scan, 2 * surf)
     assert hits > 1000 and pushes > 50  # the queries met walls, often
 
 
@@ -117,3 +118,38 @@ def test_cells_list_the_rows_whose_widened_box_overlaps_them(name: str, make: ob
             assert got == want, (g, c)
             listed += len(got)
     assert listed > 100
+
+
+@pytest.mark.parametrize(("name", "make"), WORLDS, ids=[n for n, _ in WORLDS])
+def test_bumper_directions_without_atan2_are_atan2s(name: str, make: object) -> None:
+    """touch_scan's classification by products (with tan(cone)) equals the one by atan2 alone (a NaN
+    tangent): contacts at and just around the cone's edge, ±90° and straight ahead or behind, at a
+    bumper's distance and within the rear range."""
+    scene = compile_scene(make(), SimConfig())  # type: ignore[operator]
+    segs, bounds = scene.segments, scene.seg_bounds
+    index = build_index(segs, bounds, BODY_RADIUS + 0.05)
+    lo, _, coll_hi, _ = (int(v) for v in bounds[0])
+    cone = math.radians(SimConfig().bump_both_deg)
+    rng = np.random.default_rng(5)
+    edges = [0.0, cone, 0.5 * math.pi, math.pi]
+    betas = [sign * (e + f * e + d) for e in edges for sign in (1.0, -1.0)
+             for f in (0.0, 1e-12, -1e-12, 1e-9, -1e-9, 1e-7, -1e-7) for d in (0.0, 1e-15, -1e-15)]
+    seen = set()
+    for _ in range(300):
+        k = int(rng.integers(lo, coll_hi))
+        ax, ay, ex, ey = (float(v) for v in segs[k, [1, 2, 8, 9]])
+        length = math.hypot(ex, ey)
+        a = rng.uniform(0.05, 0.95)
+        side = 1.0 if rng.random() < 0.5 else -1.0
+        nx, ny = -side * ey / length, side * ex / length
+        for dist in (BODY_RADIUS, BODY_RADIUS + 5e-7, BODY_RADIUS + 0.03, BODY_RADIUS + 0.049):
+            px, py = ax + a * ex + dist * nx, ay + a * ey + dist * ny
+            toward = math.atan2(-ny, -nx)  # the contact's direction from the centre
+            for beta in [*betas, *rng.uniform(-math.pi, math.pi, 10)]:
+                h = toward - beta
+                c, s = math.cos(h), math.sin(h)
+                fast = touch_scan(px, py, c, s, segs, lo, coll_hi, cone, math.tan(cone), 0.05, index, 0)
+                assert fast == touch_scan(px, py, c, s, segs, lo, coll_hi, cone, math.nan, 0.05, index, 0), \
+                    (k, dist, beta)
+                seen.add(fast)
+    assert len(seen) >= 4  # both, left, right, behind and none all occurred
