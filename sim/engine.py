@@ -17,6 +17,9 @@ penetration); the ``contact_decel_time`` deceleration exists only in the acceler
 from __future__ import annotations
 
 import math
+import threading
+import weakref
+from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -336,6 +339,49 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
 advance_inlined = njit(inline="always")(advance.py_func)
 
 
+#: the scenes and spatial indexes of worlds simulated more than once, by world identity, the most
+#: recently used last (see :func:`compiled_world`); and the worlds compiled once so far (no arrays)
+_COMPILED: OrderedDict[int, tuple[World, SimConfig, float, Scene, np.ndarray]] = OrderedDict()
+_ONCE: OrderedDict[int, weakref.ref[World]] = OrderedDict()
+#: how many worlds :data:`_COMPILED` keeps, and :data:`_ONCE` remembers
+COMPILED_WORLDS, ONCE_WORLDS = 16, 1024
+_COMPILED_LOCK = threading.Lock()
+
+
+def compiled_world(world: World, config: SimConfig, reach: float) -> tuple[Scene, np.ndarray]:
+    """``world``'s scene under ``config`` and its spatial index for disc tests up to ``reach``, reused
+    from the second simulator of the same world object with the same settings on (a sweep, or a
+    benchmark, makes a simulator per mission or batch in the same few worlds: compiling NHC1's scene
+    and index took ~1.4 ms, ~35 ns per tick of a 600 s mission). Worlds simulated once, like a sweep's
+    generated ones, are not kept, so they never push out the reused ones. A world is frozen, and the
+    kept arrays are read-only (the simulator stacks copies of them); a world with mesh terrain
+    (mutable height arrays) is compiled every time."""
+    key = id(world)
+    with _COMPILED_LOCK:  # sweeps may build simulators in threads
+        hit = _COMPILED.get(key)
+        if hit is not None and hit[0] is world and hit[1] == config and hit[2] == reach:
+            _COMPILED.move_to_end(key)
+            return hit[3], hit[4]
+        seen = _ONCE.pop(key, None)
+        again = seen is not None and seen() is world
+    scene = compile_scene(world, config)
+    index = build_index(scene.segments, scene.seg_bounds, reach)
+    if world.terrain is not None:
+        return scene, index
+    with _COMPILED_LOCK:
+        if again:
+            for a in (scene.segments, scene.seg_bounds, scene.ramps, index):
+                a.setflags(write=False)
+            _COMPILED[key] = (world, config, reach, scene, index)
+            while len(_COMPILED) > COMPILED_WORLDS:
+                _COMPILED.popitem(last=False)
+        else:
+            _ONCE[key] = weakref.ref(world)
+            while len(_ONCE) > ONCE_WORLDS:
+                _ONCE.popitem(last=False)
+    return scene, index
+
+
 class Simulator:
     """``n`` robots in one world, or each in its own world, stepped in lockstep. Use :meth:`step`
     once per control period after the controller.
@@ -376,14 +422,14 @@ class Simulator:
         if len(poses) != self.n:
             raise SimulationError(f"expected {self.n} start poses, got {len(poses)}", field="start_poses")
         self.max_ticks = int(math.ceil(max_time / self.config.dt - 1e-9))
-        self.scenes: list[Scene] = [compile_scene(w, self.config) for w in self.worlds]
+        # spatial index of the segments (sim.spatial), for the largest reach of a disc test
+        reach = BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range)
+        compiled = [compiled_world(w, self.config, reach) for w in self.worlds]
+        self.scenes: list[Scene] = [scene for scene, _ in compiled]
         #: the first world's scene (the only one of a one-world batch)
         self.scene: Scene = self.scenes[0]
         parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
-        for w, scene in zip(self.worlds, self.scenes, strict=True):
-            # spatial index of the segments (sim.spatial), for the largest reach of a disc test
-            index = build_index(scene.segments, scene.seg_bounds,
-                                BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range))
+        for w, (scene, index) in zip(self.worlds, compiled, strict=True):
             cfg = self.config.kernel_array(max_ticks=self.max_ticks)
             if w.terrain is not None:  # mesh terrain rides after the settings (sim.terrain)
                 cfg = np.concatenate([cfg, w.terrain.kernel_block(self.config.wall_sensor_height,
