@@ -264,7 +264,9 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 if terrain and surf == 0:  # mesh terrain: nor up ground past the traction limit
                     sl, sr = wheel_grip(cfg, st[S_U], st[S_V], st[S_H], sl, sr)
             ds = 0.5 * (sl + sr)
-            dphi = (sr - sl) / WHEEL_TRACK
+            dphi = sr - sl
+            if dphi != 0.0:  # the division only when turning (±0 / track is ±0): off the heading's path
+                dphi /= WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
             if trig_cached(st, hm):  # driving straight on
                 ch, sh = st[S_TRC], st[S_TRS]
@@ -283,10 +285,16 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                                                                     approach, nx, ny)
             st[S_U], st[S_V] = x1, y1
             h = st[S_H] + dphi
-            st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
+            if not -3.0 < h < 3.0:  # the wrap below leaves |h| < 3 as it is (its floor is 0), bit for bit
+                h = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
+            st[S_H] = h
             ddx, ddy = x1 - x0, y1 - y0
-            st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy) / kt
-            st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh) / kt
+            travelled = math.sqrt(ddx * ddx + ddy * ddy)
+            forward = 1000.0 * (ddx * ch + ddy * sh)
+            if terrain and surf == 0:  # elsewhere kt = 1 (x / 1 is x)
+                travelled, forward = travelled / kt, forward / kt
+            st[S_DIST] += travelled
+            st[S_ODD] += forward
             st[S_ODA] += math.degrees(dphi)
             pressed = approach > 1e-12
             if pressed and st[S_CONTACT] == 0:

@@ -104,7 +104,8 @@ def plane_height(ramp: np.ndarray, u: float, v: float) -> float:
 def wheel_travel(v0: float, target: float, accel: float, dt: float) -> tuple[float, float]:
     """New wheel speed and the exact distance travelled in ``dt`` with an acceleration limit."""
     dv = target - v0
-    t1 = min(dt, abs(dv) / accel) if accel > 0 else 0.0
+    # at the target speed (dv = 0) t1 = min(dt, 0 / accel) = 0 without the division
+    t1 = min(dt, abs(dv) / accel) if accel > 0 and dv != 0.0 else 0.0
     a = accel if dv >= 0 else -accel
     v1 = target if t1 < dt else v0 + a * dt
     return v1, v0 * t1 + 0.5 * a * t1 * t1 + v1 * (dt - t1)
