@@ -17,6 +17,9 @@ penetration); the ``contact_decel_time`` deceleration exists only in the acceler
 from __future__ import annotations
 
 import math
+import threading
+import weakref
+from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -261,7 +264,9 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                 if terrain and surf == 0:  # mesh terrain: nor up ground past the traction limit
                     sl, sr = wheel_grip(cfg, st[S_U], st[S_V], st[S_H], sl, sr)
             ds = 0.5 * (sl + sr)
-            dphi = (sr - sl) / WHEEL_TRACK
+            dphi = sr - sl
+            if dphi != 0.0:  # the division only when turning (±0 / track is ±0): off the heading's path
+                dphi /= WHEEL_TRACK
             hm = st[S_H] + 0.5 * dphi
             if trig_cached(st, hm):  # driving straight on
                 ch, sh = st[S_TRC], st[S_TRS]
@@ -280,10 +285,16 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
                                                                     approach, nx, ny)
             st[S_U], st[S_V] = x1, y1
             h = st[S_H] + dphi
-            st[S_H] = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
+            if not -3.0 < h < 3.0:  # the wrap below leaves |h| < 3 as it is (its floor is 0), bit for bit
+                h = h - 2.0 * math.pi * math.floor((h + math.pi) / (2.0 * math.pi))
+            st[S_H] = h
             ddx, ddy = x1 - x0, y1 - y0
-            st[S_DIST] += math.sqrt(ddx * ddx + ddy * ddy) / kt
-            st[S_ODD] += 1000.0 * (ddx * ch + ddy * sh) / kt
+            travelled = math.sqrt(ddx * ddx + ddy * ddy)
+            forward = 1000.0 * (ddx * ch + ddy * sh)
+            if terrain and surf == 0:  # elsewhere kt = 1 (x / 1 is x)
+                travelled, forward = travelled / kt, forward / kt
+            st[S_DIST] += travelled
+            st[S_ODD] += forward
             st[S_ODA] += math.degrees(dphi)
             pressed = approach > 1e-12
             if pressed and st[S_CONTACT] == 0:
@@ -336,6 +347,49 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
 advance_inlined = njit(inline="always")(advance.py_func)
 
 
+#: the scenes and spatial indexes of worlds simulated more than once, by world identity, the most
+#: recently used last (see :func:`compiled_world`); and the worlds compiled once so far (no arrays)
+_COMPILED: OrderedDict[int, tuple[World, SimConfig, float, Scene, np.ndarray]] = OrderedDict()
+_ONCE: OrderedDict[int, weakref.ref[World]] = OrderedDict()
+#: how many worlds :data:`_COMPILED` keeps, and :data:`_ONCE` remembers
+COMPILED_WORLDS, ONCE_WORLDS = 16, 1024
+_COMPILED_LOCK = threading.Lock()
+
+
+def compiled_world(world: World, config: SimConfig, reach: float) -> tuple[Scene, np.ndarray]:
+    """``world``'s scene under ``config`` and its spatial index for disc tests up to ``reach``, reused
+    from the second simulator of the same world object with the same settings on (a sweep, or a
+    benchmark, makes a simulator per mission or batch in the same few worlds: compiling NHC1's scene
+    and index took ~1.4 ms, ~35 ns per tick of a 600 s mission). Worlds simulated once, like a sweep's
+    generated ones, are not kept, so they never push out the reused ones. A world is frozen, and the
+    kept arrays are read-only (the simulator stacks copies of them); a world with mesh terrain
+    (mutable height arrays) is compiled every time."""
+    key = id(world)
+    with _COMPILED_LOCK:  # sweeps may build simulators in threads
+        hit = _COMPILED.get(key)
+        if hit is not None and hit[0] is world and hit[1] == config and hit[2] == reach:
+            _COMPILED.move_to_end(key)
+            return hit[3], hit[4]
+        seen = _ONCE.pop(key, None)
+        again = seen is not None and seen() is world
+    scene = compile_scene(world, config)
+    index = build_index(scene.segments, scene.seg_bounds, reach)
+    if world.terrain is not None:
+        return scene, index
+    with _COMPILED_LOCK:
+        if again:
+            for a in (scene.segments, scene.seg_bounds, scene.ramps, index):
+                a.setflags(write=False)
+            _COMPILED[key] = (world, config, reach, scene, index)
+            while len(_COMPILED) > COMPILED_WORLDS:
+                _COMPILED.popitem(last=False)
+        else:
+            _ONCE[key] = weakref.ref(world)
+            while len(_ONCE) > ONCE_WORLDS:
+                _ONCE.popitem(last=False)
+    return scene, index
+
+
 class Simulator:
     """``n`` robots in one world, or each in its own world, stepped in lockstep. Use :meth:`step`
     once per control period after the controller.
@@ -376,14 +430,14 @@ class Simulator:
         if len(poses) != self.n:
             raise SimulationError(f"expected {self.n} start poses, got {len(poses)}", field="start_poses")
         self.max_ticks = int(math.ceil(max_time / self.config.dt - 1e-9))
-        self.scenes: list[Scene] = [compile_scene(w, self.config) for w in self.worlds]
+        # spatial index of the segments (sim.spatial), for the largest reach of a disc test
+        reach = BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range)
+        compiled = [compiled_world(w, self.config, reach) for w in self.worlds]
+        self.scenes: list[Scene] = [scene for scene, _ in compiled]
         #: the first world's scene (the only one of a one-world batch)
         self.scene: Scene = self.scenes[0]
         parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
-        for w, scene in zip(self.worlds, self.scenes, strict=True):
-            # spatial index of the segments (sim.spatial), for the largest reach of a disc test
-            index = build_index(scene.segments, scene.seg_bounds,
-                                BODY_RADIUS + max(CONTACT_SLOP, self.faults.spurious_bump_range))
+        for w, (scene, index) in zip(self.worlds, compiled, strict=True):
             cfg = self.config.kernel_array(max_ticks=self.max_ticks)
             if w.terrain is not None:  # mesh terrain rides after the settings (sim.terrain)
                 cfg = np.concatenate([cfg, w.terrain.kernel_block(self.config.wall_sensor_height,
