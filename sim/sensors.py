@@ -93,6 +93,13 @@ def wall_signal(gap: float) -> int:
 
 
 @njit(cache=True, inline="always")
+def cliff_signal(depth: float) -> int:
+    """The cliff sensor's analog signal over ground ``depth`` m below the robot's surface (1500 on it,
+    falling to 0 at 5 cm)."""
+    return int(math.floor(1500.0 * max(0.0, 1.0 - max(0.0, depth) / 0.05) + 0.5))
+
+
+@njit(cache=True, inline="always")
 def _probes(r: Any, surf: int, terrain: bool, px: float, py: float, c: float, s: float, cfg: np.ndarray,
             pose: np.ndarray, ramps: np.ndarray, missed: bool) -> None:
     """The cliff signals and flags and the wheel-drop flags of record ``r`` from the depths below the
@@ -101,7 +108,7 @@ def _probes(r: Any, surf: int, terrain: bool, px: float, py: float, c: float, s:
         fk, lk = CLIFF_F[k], CLIFF_L[k]
         qx, qy = px + c * fk - s * lk, py + s * fk + c * lk
         d = terrain_depth(cfg, pose, qx, qy) if terrain else drop_depth(surf, ramps, qx, qy)
-        sig = int(math.floor(1500.0 * max(0.0, 1.0 - max(0.0, d) / 0.05) + 0.5))
+        sig = cliff_signal(d)
         flag = 1 if d > cfg[C_CLIFF] else 0
         if k == 0:
             r["cliffLeft"], r["cliffLeftSignal"] = flag, sig
@@ -165,7 +172,7 @@ def sense(state: np.ndarray, pose: np.ndarray, segs: np.ndarray, bounds: np.ndar
     if surf == 0 and not terrain:
         # on the flat floor every probe reads depth 0 (drop_depth): the same values without the
         # seven probe points (most robot-ticks; ~10 ns of the sensors)
-        sig = 1500  # round(1500 · max(0, 1 − 0 / 0.05))
+        sig = cliff_signal(0.0)
         flag = 1 if cfg[C_CLIFF] < 0.0 else 0
         r["cliffLeft"], r["cliffLeftSignal"] = flag, sig
         r["cliffFrontLeft"], r["cliffFrontLeftSignal"] = flag, sig
