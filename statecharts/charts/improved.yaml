@@ -17,6 +17,9 @@
 #                  not the 60 deg / 200 mm obstacle manoeuvre that drove off the other side (thesis 4.1).
 #   AVOID_CLIFFS   the avoid drive watches the cliff sensors (thesis: only the drive states did) and an
 #                  edge met while avoiding sends later avoidances the other way.
+#   TURN_COARSE    Turn Down and the detour's Up Avoid Turn turn fast (DOWN_TURN_FAST, AVOID_TURN_FAST)
+#                  until TURN_COARSE deg are left, then finish slowly; STOP_TICKS at rest before Drive Down,
+#                  which runs at DOWN_SPEED (sixth round: the climb's 180 deg turn took 7-8 s).
 # Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
 # since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
 statechart:
@@ -30,6 +33,11 @@ statechart:
     CLIMB_SPEED: int = 150  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40; above 100 it needs TOP_BACKUP)
     TURN_SPEED: int = 150  # mm/s per wheel, turning in place in the search [1, 500] (thesis charts: 50)
     CLIMB_TURN_SPEED: int = 50  # mm/s per wheel, turning on the ramp: slow, the wheels' 0.5 m/s2 braking overshoots a 150 mm/s turn by ~10 deg [1, 500]
+    DOWN_TURN_FAST: int = 100  # mm/s per wheel, Turn Down until TURN_COARSE deg are left (50 = CLIMB_TURN_SPEED: one speed, the fifth round; 150 fell and stuck more) [1, 500] (sixth round)
+    AVOID_TURN_FAST: int = 150  # mm/s per wheel, Up Avoid Turn likewise (50: the fifth round) [1, 500] (sixth round)
+    DOWN_SPEED: int = 250  # mm/s, Drive Down (150 = CLIMB_SPEED: the fifth round; 350 needs DOWN_SETTLE over its 0.7 s start) [1, 500] (sixth round)
+    STOP_TICKS: int = 10  # ticks at rest between Turn Down and Drive Down (0: drive at once, the fifth round) [0, 1000] (sixth round)
+    TURN_COARSE: float = 20.0  # deg left of Turn Down / Up Avoid Turn at which the turn slows to CLIMB_TURN_SPEED [0.0, 180.0] (sixth round)
     N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
     SEARCH_DISTANCE: int = 5300  # mm, reach of one ray [0, 100000] (thesis 3.2.2; 5000 before the fourth round's tune)
@@ -53,12 +61,12 @@ statechart:
     SIDE_STEP: bool = True  # a side cliff on the ramp is a side edge: small step away
     EDGE_TURN: int = 35  # deg turned away from a side edge [1, 179]
     EDGE_DRIVE: int = 80  # mm driven away from a side edge [1, 5000]
-    AVOID_TURN: int = 30  # deg turned away from an obstacle [1, 179] (thesis 3.3.2: 60; third round: a detour of AVOID_DRIVE then moves the robot 10 cm sideways, not 17 cm, and finds the gaps beside boxes that leave under 3 cm to spare)
+    AVOID_TURN: int = 30  # deg turned away from an obstacle [1, 179] (thesis 3.3.2: 60; third round: 30, a detour moves the robot 10 cm sideways, not 17 cm)
     AVOID_DRIVE: int = 200  # mm driven after the avoid turn [1, 5000] (thesis 3.3.2)
     AVOID_CLIFFS: bool = True  # the avoid drive watches the cliff sensors
-    AVOID_FAN: bool = True  # a bump during an avoid drive (no edge met yet) turns AVOID_TURN further than the last avoid turn, the other way: the detour tries headings -1, +1, -2, +2, -3 AVOID_TURN round the blocked one (false: it swung back to the heading just bumped, the fourth round) (fifth round)
+    AVOID_FAN: bool = True  # a bump in an avoid drive (no edge met yet) turns AVOID_TURN further, the other way: headings -1, +1, -2, +2, -3 AVOID_TURN round the blocked one (false: the fourth round) (fifth round)
     AVOID_FAN_MAX: int = 150  # deg, the largest fan turn: with AVOID_TURN 30 the fan reaches 90 deg off the blocked heading (90: 60 deg, fewer climbs passed) [1, 170]
-    AVOID_EDGES: bool = True  # a cliff sensor read while backing up or turning in a detour sets the side to avoid by, as one met in the avoid drive does (false: only the avoid drive's, the fourth round) (fifth round)
+    AVOID_EDGES: bool = True  # a cliff sensor read while backing up or turning in a detour sets the side to avoid by, as one met in the avoid drive does (false: the fourth round) (fifth round)
     AVOID_GIVE_UP: bool = True  # GIVE_UP counts bumps in the avoid drive too (false: only in Drive Up, the fourth round) (fifth round)
     WALL_FOLLOW: bool = True  # a wall met after FOLLOW_EVERY grid turns is followed on the right for FOLLOW_DISTANCE (thesis: always turn)
     FOLLOW_DISTANCE: int = 9500  # mm followed along a wall before the grid chooses again [1, 100000] (8000 before the fourth round's tune)
@@ -66,8 +74,8 @@ statechart:
     FOLLOW_INNER: int = 100  # mm/s, inner wheel while veering toward or away from the wall [-500, 500]
     FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
-    FOLLOW_EVERY: int = 1  # grid turns (straight legs chosen on the grid) between two wall follows (1: the first round's chart - after a follow, the next wall met is followed again) [1, 1000]
-    BUMP_FOLLOW: bool = True  # an obstacle bumped in the search is followed too, once Bump Turn has it on the right (false: only walls the wall sensor meets first, the third round) (fourth round)
+    FOLLOW_EVERY: int = 1  # grid turns (straight legs chosen on the grid) between two wall follows (1: after a follow, the next wall met is followed again) [1, 1000]
+    BUMP_FOLLOW: bool = True  # an obstacle bumped in the search is followed too, once Bump Turn has it on the right (false: the third round) (fourth round)
     FOLLOW_CLOSE: float = 2.0  # cells: a follow back this close to where it began, after FOLLOW_LOOP_MIN mm, has gone once round an obstacle and ends (0: never, the third round) [0.0, 100.0] (fourth round; 2.0 from its tune)
     FOLLOW_LOOP_MIN: int = 2000  # mm followed before a return to the start counts as a closed loop [0, 100000]
     FOLLOW_MARK: bool = True  # mark the grid cell by cell along the wall-following track (false: the grid learns only the bumps there)
@@ -75,7 +83,7 @@ statechart:
     FLAT_TICKS: int = 20  # consecutive untilted samples that end Drive Down [1, 1000] (climb.yaml)
     AVOID_GROW: int = 0  # mm added to the avoid drive for each avoidance that follows another within AVOID_CLEAR, which also keeps the side (0: thesis) [0, 1000]
     AVOID_CLEAR: int = 300  # mm of Drive Up / Drive Down without a bump that end a detour [1, 5000]
-    GIVE_UP: int = 30  # bumps on the way up, with no AVOID_CLEAR of clear Drive Up between, after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis; 20 before the third round's smaller detours, which need more of them) [0, 1000]
+    GIVE_UP: int = 30  # bumps on the way up, with no AVOID_CLEAR of clear Drive Up between, after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis; 20 before the third round) [0, 1000]
     DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
     SEARCH_CLIFFS: bool = True  # a cliff sensor in the search is an obstacle, as a bump (false: thesis, the search reacts to bumps and the wall sensor only)
     DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
@@ -875,7 +883,28 @@ statechart:
                       if AVOID_EDGES and (cliffLeft or cliffFrontLeft):
                           prefer = -1
               - name: Up Avoid Turn
-                # thesis 3.3.3: turn away from the side it was seen on
+                # thesis 3.3.3: turn away from the side it was seen on; change TURN_COARSE: at
+                # AVOID_TURN_FAST until TURN_COARSE deg are left (the fan's 90-150 deg turns took 4-7 s)
+                on entry: |
+                  leftWheelSpeed = -avoid_sign * AVOID_TURN_FAST
+                  rightWheelSpeed = avoid_sign * AVOID_TURN_FAST
+                transitions:
+                  - target: Up Avoid Drive
+                    guard: abs(wrap180(netAngle - a0)) >= avoid_turn
+                    priority: 2
+                    action: d0 = netDistance
+                  - target: Finish Up Avoid Turn
+                    guard: abs(wrap180(netAngle - a0)) + TURN_COARSE >= avoid_turn
+                    priority: 1
+                  - guard: not play and AVOID_EDGES and (cliffLeft or cliffFrontLeft or cliffRight or cliffFrontRight)
+                    priority: -1
+                    action: |
+                      if AVOID_EDGES and (cliffRight or cliffFrontRight):
+                          prefer = 1
+                      if AVOID_EDGES and (cliffLeft or cliffFrontLeft):
+                          prefer = -1
+              - name: Finish Up Avoid Turn
+                # the last TURN_COARSE deg of Up Avoid Turn at CLIMB_TURN_SPEED
                 on entry: |
                   leftWheelSpeed = -avoid_sign * CLIMB_TURN_SPEED
                   rightWheelSpeed = avoid_sign * CLIMB_TURN_SPEED
@@ -970,18 +999,54 @@ statechart:
                       stall = 0
                       last_d = netDistance
               - name: Turn Down
-                # thesis 3.3.3 Turn Down, the shorter way
+                # thesis 3.3.3 Turn Down, the shorter way; change TURN_COARSE: at DOWN_TURN_FAST until
+                # TURN_COARSE deg are left, then Finish Turn Down at CLIMB_TURN_SPEED (braking from a fast
+                # turn overshoots; the 180 deg at CLIMB_TURN_SPEED alone took 7-8 s)
+                on entry: |
+                  leftWheelSpeed = -turn_sign * DOWN_TURN_FAST
+                  rightWheelSpeed = turn_sign * DOWN_TURN_FAST
+                transitions:
+                  - target: Drive Down
+                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE and STOP_TICKS == 0
+                    priority: 3
+                  - target: Stop Down
+                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE and STOP_TICKS > 0
+                    priority: 2
+                  - target: Finish Turn Down
+                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_COARSE
+                    priority: 1
+              - name: Finish Turn Down
+                # the last TURN_COARSE deg of Turn Down at CLIMB_TURN_SPEED
                 on entry: |
                   leftWheelSpeed = -turn_sign * CLIMB_TURN_SPEED
                   rightWheelSpeed = turn_sign * CLIMB_TURN_SPEED
                 transitions:
                   - target: Drive Down
-                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE
-              - name: Drive Down
-                # thesis 3.3.3 Drive Down, at CLIMB_SPEED; done when the tilt is gone (climb.yaml)
+                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE and STOP_TICKS == 0
+                    priority: 2
+                  - target: Stop Down
+                    guard: wrap180(down_angle - netAngle) * turn_sign <= TURN_TOLERANCE and STOP_TICKS > 0
+                    priority: 1
+              - name: Stop Down
+                # change STOP_TICKS: both wheels at rest before Drive Down. From a turn's -w/+w the wheels
+                # reach the drive speed V 2w/a apart (a = 0.5 m/s2), which turns the robot 2wV/(a * track):
+                # 12 deg at V = 250 mm/s, w = 50 (7 at 150) - more than ALIGN_TOL 8, so Drive Down re-aimed
+                # every 1.2 s all the way down (design world 3054 at DOWN_SPEED 250 without the stop)
                 on entry: |
-                  leftWheelSpeed = CLIMB_SPEED
-                  rightWheelSpeed = CLIMB_SPEED
+                  leftWheelSpeed = 0
+                  rightWheelSpeed = 0
+                  n = 0
+                transitions:
+                  - target: Drive Down
+                    guard: n >= STOP_TICKS
+                  - guard: not play
+                    priority: -1
+                    action: n = n + 1
+              - name: Drive Down
+                # thesis 3.3.3 Drive Down, at DOWN_SPEED; done when the tilt is gone (climb.yaml)
+                on entry: |
+                  leftWheelSpeed = DOWN_SPEED
+                  rightWheelSpeed = DOWN_SPEED
                   n = 0
                   d0 = netDistance
                   flat = 0
