@@ -111,8 +111,7 @@ def test_give_up_backs_down_a_dead_end_and_remembers_its_foot() -> None:
     assert b.tick(bumpRight=1) == "Turn Down"
     assert b.ctx["retreat"] is True
     b.tick(bumpRight=0)
-    assert b.tick(netAngle=angle + 180) == "Stop Down"  # STOP_TICKS at rest, then Drive Down
-    assert [b.tick() for _ in range(11)][-1] == "Drive Down"
+    assert b.tick(netAngle=angle + 180) == "Drive Down"
     # off the board: not Done but the search again, the foot remembered, the grid chooses a heading
     states = [b.tick(**FLAT) for _ in range(8)]
     assert "Done" not in states and "Turn" in states

@@ -8,7 +8,8 @@ scripted inputs under sismic (tests/chart_bench.py, as tests/test_improved_fan.p
   start Drive Down from 0 - from a turn's -v/+v they reach the drive speed apart and turn the robot
   (11 deg at 250 mm/s, a re-aim loop with ALIGN_TOL 8, design world 3054);
 - DOWN_SPEED: Drive Down's speed.
-The fifth round's values (one turn speed, no stop, CLIMB_SPEED down) give the fifth round's wheels.
+The defaults are the fifth round's (one turn speed, no stop, CLIMB_SPEED down): the sixth round's values
+(SIXTH_ROUND) are an option, 11 s faster per mission, not adopted (README "A better controller").
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from tests.chart_bench import CHARTS
 
 CHART = CHARTS / "improved.yaml"
 
-FIFTH_ROUND = {"DOWN_TURN_FAST": "50", "AVOID_TURN_FAST": "50", "STOP_TICKS": "0", "DOWN_SPEED": "150"}
+SIXTH_ROUND = {"DOWN_TURN_FAST": "100", "AVOID_TURN_FAST": "150", "STOP_TICKS": "10", "DOWN_SPEED": "250",
+               "TURN_COARSE": "20"}
 
 
 def to_turn_down(b: Bench) -> None:
@@ -52,7 +54,7 @@ def turn_states(b: Bench, until: str, limit: int = 400) -> list[tuple[int, str, 
 
 
 def test_turn_down_is_fast_until_turn_coarse_then_slow_then_rests() -> None:
-    b = Bench(DOWN_TURN_FAST="100", TURN_COARSE="20", STOP_TICKS="10", DOWN_SPEED="250")
+    b = Bench(**SIXTH_ROUND)
     to_turn_down(b)
     assert abs(b.wheels[0]) == 100 and b.wheels[0] == -b.wheels[1]
     ticks = turn_states(b, "Stop Down")
@@ -68,8 +70,8 @@ def test_turn_down_is_fast_until_turn_coarse_then_slow_then_rests() -> None:
     assert b.wheels == (250, 250)
 
 
-def test_fifth_round_values_turn_down_at_one_speed_and_drive_at_once() -> None:
-    b = Bench(**FIFTH_ROUND)
+def test_the_defaults_turn_down_at_one_speed_and_drive_at_once() -> None:
+    b = Bench()
     to_turn_down(b)
     ticks = turn_states(b, "Drive Down")
     assert {abs(w[0]) for k, s, w in ticks if s != "Drive Down"} == {50}
@@ -105,7 +107,7 @@ def test_a_cliff_in_the_slow_part_of_an_avoid_turn_still_sets_the_side() -> None
     assert b.ctx["prefer"] == -1
 
 
-def descent_reaims(params: dict[str, str] | None) -> tuple[list[int], list[str]]:
+def descent_reaims(params: dict[str, str]) -> tuple[list[int], list[str]]:
     """Closed loop, thesis faults, 10 starts before the foot in nhc1 and nhc3 each (as
     tests/test_improved_chart.py): Drive Down -> Turn Down re-aims per run, and the outcomes."""
     reaims: list[int] = []
@@ -126,8 +128,8 @@ def descent_reaims(params: dict[str, str] | None) -> tuple[list[int], list[str]]
 def test_the_stop_before_drive_down_ends_the_reaim_loop() -> None:
     # at DOWN_SPEED 250 without the stop, the wheels' unequal start turns the robot ~12 deg (over ALIGN_TOL)
     # and Drive Down re-aims every second all the way down (design world 3054)
-    reaims, outcomes = descent_reaims(None)
+    reaims, outcomes = descent_reaims(SIXTH_ROUND)
     assert outcomes.count("success") >= 17, outcomes
     assert max(reaims) <= 1, reaims  # measured: 0 in all 20
-    loop, _ = descent_reaims({"STOP_TICKS": "0"})
+    loop, _ = descent_reaims(SIXTH_ROUND | {"STOP_TICKS": "0"})
     assert float(np.median(loop)) >= 10, loop  # measured: 15-42 re-aims, median 38.5

@@ -17,9 +17,10 @@
 #                  not the 60 deg / 200 mm obstacle manoeuvre that drove off the other side (thesis 4.1).
 #   AVOID_CLIFFS   the avoid drive watches the cliff sensors (thesis: only the drive states did) and an
 #                  edge met while avoiding sends later avoidances the other way.
-#   TURN_COARSE    Turn Down and the detour's Up Avoid Turn turn fast (DOWN_TURN_FAST, AVOID_TURN_FAST)
+#   TURN_COARSE    Turn Down and the detour's Up Avoid Turn can turn fast (DOWN_TURN_FAST, AVOID_TURN_FAST)
 #                  until TURN_COARSE deg are left, then finish slowly; STOP_TICKS at rest before Drive Down,
-#                  which runs at DOWN_SPEED (sixth round: the climb's 180 deg turn took 7-8 s).
+#                  which runs at DOWN_SPEED. The sixth round's option (README): 11 s faster per mission, not
+#                  the default - on fresh worlds it lost more missions than it won (5 / 11, not significant).
 # Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
 # since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
 statechart:
@@ -33,10 +34,10 @@ statechart:
     CLIMB_SPEED: int = 150  # mm/s, forward speed on the ramp, up and down [1, 500] (thesis 3.3.3: DRIVE_SPEED 40; above 100 it needs TOP_BACKUP)
     TURN_SPEED: int = 150  # mm/s per wheel, turning in place in the search [1, 500] (thesis charts: 50)
     CLIMB_TURN_SPEED: int = 50  # mm/s per wheel, turning on the ramp: slow, the wheels' 0.5 m/s2 braking overshoots a 150 mm/s turn by ~10 deg [1, 500]
-    DOWN_TURN_FAST: int = 100  # mm/s per wheel, Turn Down until TURN_COARSE deg are left (50 = CLIMB_TURN_SPEED: one speed, the fifth round; 150 fell and stuck more) [1, 500] (sixth round)
-    AVOID_TURN_FAST: int = 150  # mm/s per wheel, Up Avoid Turn likewise (50: the fifth round) [1, 500] (sixth round)
-    DOWN_SPEED: int = 250  # mm/s, Drive Down (150 = CLIMB_SPEED: the fifth round; 350 needs DOWN_SETTLE over its 0.7 s start) [1, 500] (sixth round)
-    STOP_TICKS: int = 10  # ticks at rest between Turn Down and Drive Down (0: drive at once, the fifth round) [0, 1000] (sixth round)
+    DOWN_TURN_FAST: int = 50  # mm/s per wheel, Turn Down until TURN_COARSE deg are left (50 = CLIMB_TURN_SPEED: one speed; the sixth round's option: 100) [1, 500]
+    AVOID_TURN_FAST: int = 50  # mm/s per wheel, Up Avoid Turn likewise (sixth round's option: 150) [1, 500]
+    DOWN_SPEED: int = 150  # mm/s, Drive Down (sixth round's option: 250, with STOP_TICKS; 350 needs DOWN_SETTLE over its 0.7 s start) [1, 500]
+    STOP_TICKS: int = 0  # ticks at rest between Turn Down and Drive Down (0: drive at once; sixth round's option: 10) [0, 1000]
     TURN_COARSE: float = 20.0  # deg left of Turn Down / Up Avoid Turn at which the turn slows to CLIMB_TURN_SPEED [0.0, 180.0] (sixth round)
     N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)

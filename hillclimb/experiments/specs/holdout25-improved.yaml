@@ -1,5 +1,6 @@
-# Sixth round's final evaluation: fresh held-out 25001-25200, declared with its twin set (25001-25200,
-# 27001-27200) before either ran; both are reported.
+# Sixth round's evaluation: fresh held-out 25001-25200, declared with its twin set (25001-25200,
+# 27001-27200) before either ran; both are reported. The chart's defaults here are the fifth round's (the
+# sixth round's option: holdout25-sixth-round.yaml).
 # Issue 11 final evaluation, improved controller: the same 200 fresh held-out worlds, seeds, faults, jitter
 # and cap as holdout25-thesis.yaml (family mixed seeds 25001-25200, never used or looked at in design).
 name: holdout25-improved
