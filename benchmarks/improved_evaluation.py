@@ -6,7 +6,8 @@ the world's physical limit (``hillclimb worlds limit``), per spec and setting of
     .venv/bin/python benchmarks/improved_evaluation.py ablation.db     # one line per setting
 
 The limit is computed per world (generated worlds are regenerated from their seed and family), so the
-ratio column is the median over successful runs of mission time / that world's limit.
+ratio column is the median over successful runs of mission time / that world's limit. The median's 95 %
+interval is a percentile bootstrap (``hillclimb.experiments.statistics.median_interval``, seeded).
 
 ``--clearance`` adds a second table: success by the hill's ramp clearance (``hillclimb worlds limit``:
 how much wider than the robot the narrowest way up between the boxes on the ramp is), in bands.
@@ -23,7 +24,7 @@ from collections import Counter
 from functools import cache
 
 from hillclimb.errors import WorldError
-from hillclimb.experiments.statistics import wilson_interval
+from hillclimb.experiments.statistics import median_interval, wilson_interval
 from sim.world.builtin import load_world
 from sim.world.generate import generate_world
 from sim.world.limits import physical_limit, ramp_clearance
@@ -84,18 +85,19 @@ def main() -> None:
     for spec, setting, world, outcome, time_s in rows:
         groups.setdefault((spec, setting), []).append((world, outcome, time_s))
     print(f"{'spec':20s} {'setting':38s} {'n':>4s} {'success':>8s} {'Wilson 95 %':>14s} "
-          f"{'median s':>9s} {'x limit':>8s}  outcomes")
+          f"{'median s':>9s} {'median 95 %':>12s} {'x limit':>8s}  outcomes")
     for (spec, setting), runs in groups.items():
         n = len(runs)
         wins = [(w, t) for w, o, t in runs if o == "success"]
         lo, hi = wilson_interval(len(wins), n)
         median = statistics.median(t for _, t in wins) if wins else float("nan")
+        mlo, mhi = median_interval([t for _, t in wins])
         ratio = (statistics.median(t / limit_seconds(w) for w, t in wins)
                  if wins and not args.no_limit else float("nan"))
         counts = Counter(o for _, o, _ in runs)
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
         print(f"{spec:20s} {setting or '(default)':38s} {n:4d} {len(wins) / n:8.1%} "
-              f"{f'{lo:.1%}-{hi:.1%}':>14s} {median:9.0f} {ratio:8.1f}  {outcomes}")
+              f"{f'{lo:.1%}-{hi:.1%}':>14s} {median:9.0f} {f'{mlo:.0f}-{mhi:.0f}':>12s} {ratio:8.1f}  {outcomes}")
     if args.clearance:
         clearance_table(groups)
 

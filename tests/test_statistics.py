@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pytest
 
 from hillclimb.experiments.statistics import (
     RunRecord,
     kaplan_meier,
     logrank_p,
+    median_interval,
     summarise,
     wilson_interval,
 )
@@ -30,6 +34,25 @@ def test_wilson_matches_newcombe(k: int, n: int, low: float, high: float) -> Non
 
 def test_wilson_empty_sample_is_uninformative() -> None:
     assert wilson_interval(0, 0) == (0.0, 1.0)
+
+
+def test_median_interval_covers_the_true_median() -> None:
+    # lognormal "mission times" (median 300 s, as skewed as the sweeps'): the 95 % bootstrap interval of
+    # the median of 200 should hold the true median in about 95 of 100 samples
+    rng = np.random.default_rng(7)
+    hits = 0
+    for _ in range(100):
+        lo, hi = median_interval(300.0 * np.exp(rng.normal(0.0, 0.9, size=200)), resamples=2000)
+        hits += lo <= 300.0 <= hi
+    assert 88 <= hits <= 99
+
+
+def test_median_interval_is_seeded_and_needs_two_values() -> None:
+    x = [120.0, 310.0, 95.0, 600.0, 330.0, 2400.0, 280.0]
+    assert median_interval(x) == median_interval(x)
+    lo, hi = median_interval(x)
+    assert lo <= 310.0 <= hi
+    assert all(math.isnan(v) for v in median_interval([5.0]))
 
 
 def test_kaplan_meier_by_hand() -> None:

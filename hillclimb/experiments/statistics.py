@@ -43,6 +43,24 @@ def wilson_interval(successes: int, n: int, *, confidence: float = 0.95) -> tupl
     return low, high
 
 
+def median_interval(values: Sequence[float], *, confidence: float = 0.95, resamples: int = 5000,
+                    seed: int = 0) -> tuple[float, float]:
+    """Percentile-bootstrap interval of the median of ``values`` (scipy.stats.bootstrap; seeded, so the
+    same values always give the same interval).
+
+    The median of a few hundred chaotic search times is a noisy figure: on 200 fresh worlds its 95 %
+    interval spans ~120-170 s (README, sixth round), so one set's median against a fixed bar says little.
+
+    :returns: ``(low, high)``; ``(nan, nan)`` for fewer than two values.
+    """
+    x = np.asarray(values, dtype=float)
+    if x.size < 2:
+        return math.nan, math.nan
+    res = stats.bootstrap((x,), np.median, confidence_level=confidence, n_resamples=resamples,
+                          method="percentile", random_state=np.random.default_rng(seed))
+    return float(res.confidence_interval.low), float(res.confidence_interval.high)
+
+
 @dataclass(frozen=True)
 class Survival:
     """Kaplan–Meier summary of one time variable.
