@@ -97,7 +97,8 @@ def main() -> None:
         counts = Counter(o for _, o, _ in runs)
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
         print(f"{spec:20s} {setting or '(default)':38s} {n:4d} {len(wins) / n:8.1%} "
-              f"{f'{lo:.1%}-{hi:.1%}':>14s} {median:9.0f} {f'{mlo:.0f}-{mhi:.0f}':>12s} {ratio:8.1f}  {outcomes}")
+              f"{f'{lo:.1%}-{hi:.1%}':>14s} {median:9.0f} {f'{mlo:.0f}-{mhi:.0f}':>12s} {ratio:8.1f}  "
+              f"{outcomes}")
     if args.clearance:
         clearance_table(groups)
 

@@ -115,9 +115,9 @@ def descent_reaims(params: dict[str, str]) -> tuple[list[int], list[str]]:
     for name in ("nhc1", "nhc3"):
         world = load_world(name)
         seeds = list(range(10))
+        starts = near_the_foot(world, len(seeds), seed=0)
         runs = run_missions(world, from_chart(CHART, n=len(seeds), params=params), seeds=seeds,
-                            faults="thesis", max_time=300.0, start_poses=near_the_foot(world, len(seeds), seed=0),
-                            record=True)
+                            faults="thesis", max_time=300.0, start_poses=starts, record=True)
         for run in runs:
             assert run.trace is not None
             outcomes.append(run.outcome)
