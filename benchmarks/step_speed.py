@@ -90,7 +90,29 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
     (c, c_cpu, c_setup), (s, s_cpu, s_setup) = mission
     same = (c.outcome, c.ticks, c.collisions, c.distance) == (s.outcome, s.ticks, s.collisions, s.distance)
     out["mission"] = (c.ticks, c_cpu, s_cpu, same, c_setup, s_setup)
+    if _has_batch_entry_for_one():
+        # the same C core through hc_step_batch instead of the CyberSim stream entry (no OI frame
+        # encoded and parsed per tick): what an embedding that calls the core directly pays
+        from generator.controller import from_chart
+
+        batch_entry = from_chart(None, n=1, via_stream=False)
+        run_missions(nhc1, batch_entry, seeds=[3], faults="thesis", max_time=1.0)  # warm-up (compilation)
+        batch_entry = from_chart(None, n=1, via_stream=False)
+        t0 = time.process_time()
+        (b,) = run_missions(nhc1, batch_entry, seeds=[3], faults="thesis", max_time=args.mission_time)
+        b_cpu = time.process_time() - t0
+        b_same = (b.outcome, b.ticks, b.collisions, b.distance) == (s.outcome, s.ticks, s.collisions, s.distance)
+        out["mission_batch_entry"] = (b_cpu, b_same)
     return out
+
+
+def _has_batch_entry_for_one() -> bool:
+    """Whether this checkout's C controller takes ``via_stream`` (older baselines may not)."""
+    import inspect
+
+    from generator.controller import from_chart
+
+    return "via_stream" in inspect.signature(from_chart).parameters
 
 
 def best(kept: dict[str, Any] | None, new: dict[str, Any]) -> dict[str, Any]:
@@ -106,6 +128,9 @@ def best(kept: dict[str, Any] | None, new: dict[str, Any]) -> dict[str, Any]:
     n = new["mission"]
     out["mission"] = (ticks, min(c_cpu, n[1]), min(s_cpu, n[2]), same and n[3], min(c_setup, n[4]),
                       min(s_setup, n[5]))
+    if "mission_batch_entry" in kept and "mission_batch_entry" in new:
+        (k_cpu, k_same), (n_cpu, n_same) = kept["mission_batch_entry"], new["mission_batch_entry"]
+        out["mission_batch_entry"] = (min(k_cpu, n_cpu), k_same and n_same)
     return out
 
 
@@ -124,6 +149,10 @@ def report(label: str, f: dict[str, Any], args: argparse.Namespace) -> None:
     print(f"[{label}] 3. one NHC1 mission ({ticks} ticks): C {c_cpu:.3f} s, sismic {s_cpu:.2f} s CPU: "
           f"C {s_cpu / c_cpu:.0f}× faster (goal ≥ 150); with making the controller (C {c_setup:.2f} s, "
           f"sismic {s_setup:.2f} s): {(s_cpu + s_setup) / (c_cpu + c_setup):.0f}×; same result: {same}")
+    if "mission_batch_entry" in f:
+        b_cpu, b_same = f["mission_batch_entry"]
+        print(f"[{label}] 3b. the same mission, C through hc_step_batch (no OI frame per tick): C {b_cpu:.3f} s: "
+              f"{s_cpu / b_cpu:.0f}× faster than sismic; same result: {b_same}")
 
 
 def main() -> int:
