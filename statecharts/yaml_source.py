@@ -46,6 +46,9 @@ MAX_NAME_CHARS = 200
 #: longest code of one guard/action/entry/exit/contract/preamble (characters) and deepest nesting of its
 #: syntax tree: the checker and the C translator walk the tree recursively.
 MAX_CODE_CHARS = 10_000
+#: a preamble is one flat declaration per line (no deep tree to walk): a chart with ~120 commented
+#: parameters and variables (improved.yaml) needs more than one guard's 10 000 characters
+MAX_PREAMBLE_CHARS = 40_000
 MAX_CODE_DEPTH = 64
 #: the keys whose values are code (a contract item's key is its kind)
 CODE_KEYS = frozenset({"on entry", "on exit", "guard", "action", "preamble", *CONTRACT_KEYS})
@@ -100,8 +103,8 @@ def check_tree(data: object, path: Path) -> None:
     :data:`MAX_YAML_DEPTH`, more than :data:`MAX_YAML_ALIASES` aliases, any tag outside
     :data:`CORE_TAGS` (``!!python/name:…`` never reaches the loader as an object), text with a control
     character (NUL, escape, …: sismic re-reads the chart as YAML, which refuses them), and code (values
-    of :data:`CODE_KEYS`) longer than :data:`MAX_CODE_CHARS` or nested deeper than
-    :data:`MAX_CODE_DEPTH`. Syntax errors in code are left to the chart checker."""
+    of :data:`CODE_KEYS`) longer than :data:`MAX_CODE_CHARS` (a preamble: :data:`MAX_PREAMBLE_CHARS`) or
+    nested deeper than :data:`MAX_CODE_DEPTH`. Syntax errors in code are left to the chart checker."""
     seen: set[int] = set()
     aliases = 0
     stack: list[tuple[object, int, int]] = [(data, 1, 1)]
@@ -172,8 +175,9 @@ def _is_control(ch: str) -> bool:
 
 
 def _check_code(code: str, path: Path, line: int, key: str) -> None:
-    if len(code) > MAX_CODE_CHARS:
-        raise ChartError(f"{key}: code longer than {MAX_CODE_CHARS} characters", file=path, line=line)
+    limit = MAX_PREAMBLE_CHARS if key == "preamble" else MAX_CODE_CHARS
+    if len(code) > limit:
+        raise ChartError(f"{key}: code longer than {limit} characters", file=path, line=line)
     try:
         tree = ast.parse(code.strip(), mode="exec")
     except SyntaxError:

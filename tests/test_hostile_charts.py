@@ -43,6 +43,16 @@ def _guard(expr: str) -> str:
     return BASE + f"        transitions:\n          - target: A\n            guard: {expr}\n"
 
 
+def _preamble(chars: int) -> str:
+    """A chart whose preamble is ``chars`` characters or more of flat declarations (one per line)."""
+    lines, n = [], 0
+    while n < chars:
+        lines.append(f"    P{len(lines)}: int = {len(lines)}  # a declared parameter [0, 100000]\n")
+        n += len(lines[-1]) - 4
+    return ("statechart:\n  name: t\n  preamble: |\n" + "".join(lines)
+            + "  root state:\n    name: Root\n    initial: A\n    states:\n      - name: A\n")
+
+
 def _alias_bomb() -> str:
     lines = ["x0: &x0 [a, a, a, a, a, a, a, a, a, a]"]
     for k in range(1, 30):
@@ -56,6 +66,8 @@ GENERATED: dict[str, tuple[Callable[[], str], str]] = {
     "many-states": (_many_states, "more than 1000 states"),
     "huge-file": (_huge_file, "larger than"),
     "guard-20000-terms": (lambda: _guard(" + ".join(["bumpLeft"] * 20000) + " > 3"), "code longer than"),
+    "preamble-too-long": (lambda: _preamble(yaml_source.MAX_PREAMBLE_CHARS + 1),
+                          f"preamble: code longer than {yaml_source.MAX_PREAMBLE_CHARS} characters"),
     "guard-deep-tree": (lambda: _guard(" + ".join(["1"] * 2000) + " > 3"), "nested deeper than"),
     "guard-parentheses": (lambda: _guard("(" * 1000 + "1" + ")" * 1000), "too many nested parentheses"),
     "alias-bomb": (_alias_bomb, "more than 100 YAML aliases"),
@@ -128,6 +140,19 @@ def test_a_chart_at_the_limits_is_accepted(tmp_path: Path, capsys: pytest.Captur
     assert main(["check", str(chart)]) == 0
     assert main(["generate", str(chart), "-o", str(tmp_path / "c")]) == 0
     assert "HC_S_S998" in (tmp_path / "c" / "hc_statechart.c").read_text()
+    capsys.readouterr()
+
+
+def test_a_long_preamble_under_its_own_limit_is_accepted(tmp_path: Path,
+                                                         capsys: pytest.CaptureFixture[str]) -> None:
+    """A preamble is one flat declaration per line, so it has a limit of its own above one guard's: the
+    improved chart's ~120 commented declarations are close to MAX_CODE_CHARS, and a chart with twice as
+    many still checks and generates."""
+    assert yaml_source.MAX_PREAMBLE_CHARS > 2 * yaml_source.MAX_CODE_CHARS
+    chart = tmp_path / "long_preamble.yaml"
+    chart.write_text(_preamble(2 * yaml_source.MAX_CODE_CHARS))
+    assert main(["check", str(chart)]) == 0
+    assert main(["generate", str(chart), "-o", str(tmp_path / "c")]) == 0
     capsys.readouterr()
 
 
