@@ -101,7 +101,8 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
         t0 = time.process_time()
         (b,) = run_missions(nhc1, batch_entry, seeds=[3], faults="thesis", max_time=args.mission_time)
         b_cpu = time.process_time() - t0
-        b_same = (b.outcome, b.ticks, b.collisions, b.distance) == (s.outcome, s.ticks, s.collisions, s.distance)
+        b_same = ((b.outcome, b.ticks, b.collisions, b.distance)
+                  == (s.outcome, s.ticks, s.collisions, s.distance))
         out["mission_batch_entry"] = (b_cpu, b_same)
     return out
 
@@ -151,8 +152,8 @@ def report(label: str, f: dict[str, Any], args: argparse.Namespace) -> None:
           f"sismic {s_setup:.2f} s): {(s_cpu + s_setup) / (c_cpu + c_setup):.0f}×; same result: {same}")
     if "mission_batch_entry" in f:
         b_cpu, b_same = f["mission_batch_entry"]
-        print(f"[{label}] 3b. the same mission, C through hc_step_batch (no OI frame per tick): C {b_cpu:.3f} s: "
-              f"{s_cpu / b_cpu:.0f}× faster than sismic; same result: {b_same}")
+        print(f"[{label}] 3b. the same mission, C through hc_step_batch (no OI frame per tick): "
+              f"C {b_cpu:.3f} s: {s_cpu / b_cpu:.0f}× faster than sismic; same result: {b_same}")
 
 
 def main() -> int:
