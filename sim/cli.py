@@ -42,7 +42,8 @@ class Odometry(StrEnum):
 #: the built-in world names for help texts (the files of sim/worlds/, as sim.world.builtin lists them;
 #: globbed here so that `--help` does not import the world format and its schema validator)
 _WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
-BUILTIN_WORLDS = ", ".join(sorted(p.stem for p in _WORLDS_DIR.glob("*.yaml")))
+BUILTIN_WORLDS = (", ".join(sorted(p.stem for p in _WORLDS_DIR.glob("*.yaml")))
+                  + "; ramps-and-hills, imported from the CyberSim folder when first used")
 
 
 def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
