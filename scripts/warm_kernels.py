@@ -39,8 +39,12 @@ def warm(group: tuple[tuple[str, int], ...]) -> str:
 
 def main() -> int:
     t0 = time.monotonic()
-    with ProcessPoolExecutor(max_workers=len(GROUPS)) as pool:
-        lines = list(pool.map(warm, GROUPS))
+    try:
+        with ProcessPoolExecutor(max_workers=len(GROUPS)) as pool:
+            lines = list(pool.map(warm, GROUPS))
+    except Exception as exc:  # e.g. no C compiler: one line; the tests then report it where it matters
+        print(f"[warm] not done: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
     print(f"[warm] kernels ready in {time.monotonic() - t0:.0f} s ({'; '.join(lines)})", file=sys.stderr)
     return 0
 
