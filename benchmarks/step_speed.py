@@ -95,8 +95,10 @@ def figures(args: argparse.Namespace) -> dict[str, Any]:
         # encoded and parsed per tick): what an embedding that calls the core directly pays
         from generator.controller import from_chart
 
+        # warm-up: the n = 2 run above does not make this path ready (measured: 1.18 s for the first
+        # mission without it, 0.013 s after), then a fresh controller for the timed mission
         batch_entry = from_chart(None, n=1, via_stream=False)
-        run_missions(nhc1, batch_entry, seeds=[3], faults="thesis", max_time=1.0)  # warm-up (compilation)
+        run_missions(nhc1, batch_entry, seeds=[3], faults="thesis", max_time=1.0)
         batch_entry = from_chart(None, n=1, via_stream=False)
         t0 = time.process_time()
         (b,) = run_missions(nhc1, batch_entry, seeds=[3], faults="thesis", max_time=args.mission_time)

@@ -40,7 +40,8 @@ class Odometry(StrEnum):
 
 
 #: the built-in world names for help texts (the files of sim/worlds/, as sim.world.builtin lists them;
-#: globbed here so that `--help` does not import the world format and its schema validator)
+#: globbed here so that `--help` does not import the world format and its schema validator; the imported
+#: world is sim.world.builtin.IMPORTED's, kept in step by tests/test_cli_json.py)
 _WORLDS_DIR = Path(__file__).resolve().parent / "worlds"
 BUILTIN_WORLDS = (", ".join(sorted(p.stem for p in _WORLDS_DIR.glob("*.yaml")))
                   + "; ramps-and-hills, imported from the CyberSim folder when first used")

@@ -43,8 +43,8 @@ MAX_STATE_DEPTH = 24
 #: longest state/event/chart name (characters): names become C string literals, and C99 compilers need
 #: only support 4095 characters in one (a transition label joins two names).
 MAX_NAME_CHARS = 200
-#: longest code of one guard/action/entry/exit/contract/preamble (characters) and deepest nesting of its
-#: syntax tree: the checker and the C translator walk the tree recursively.
+#: longest code of one guard/action/entry/exit/contract (characters; a preamble: MAX_PREAMBLE_CHARS) and
+#: deepest nesting of any code's syntax tree: the checker and the C translator walk the tree recursively.
 MAX_CODE_CHARS = 10_000
 #: a preamble is one flat declaration per line (no deep tree to walk): a chart with ~120 commented
 #: parameters and variables (improved.yaml) needs more than one guard's 10 000 characters

@@ -145,5 +145,9 @@ def test_flags_have_no_bool_metavar(
     # every accepted value is listed: enum choices in the type column, worlds in the help text
     for values in ("sismic|c|bounce", "clean|thesis", "thesis|lab", "nhc1, nhc3, obstacle-front"):
         assert values in out, values
+    # the worlds imported from the CyberSim folder too (sim/cli.py names them without importing the loader)
+    from sim.world.builtin import IMPORTED
+
+    assert all(name in out for name in IMPORTED), list(IMPORTED)
     assert main(["render", "--help"]) == 0
     assert "svg|png|pdf|dot|puml" in capsys.readouterr().out
