@@ -21,6 +21,8 @@
 #                  until TURN_COARSE deg are left, then finish slowly; STOP_TICKS at rest before Drive Down,
 #                  which runs at DOWN_SPEED. The sixth round's option (README): 11 s faster per mission, not
 #                  the default - on fresh worlds it lost more missions than it won (5 / 11, not significant).
+#   DECOY_DOWN     off a remembered dead end's foot (a lasting tilt there) down its fall line until level,
+#                  not DECOY_BACKUP mm blind backwards, which backed up the board and off it (seventh round).
 # Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
 # since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
 statechart:
@@ -87,6 +89,7 @@ statechart:
     GIVE_UP: int = 30  # bumps on the way up, with no AVOID_CLEAR of clear Drive Up between, after which the ramp is a dead end: back down, remember its foot, search on (0: never, thesis; 20 before the third round) [0, 1000]
     DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
     SEARCH_CLIFFS: bool = True  # a cliff sensor in the search is an obstacle, as a bump (false: thesis, the search reacts to bumps and the wall sensor only)
+    DECOY_DOWN: bool = True  # off a remembered dead end's foot downhill - stand, measure the tilt, turn down the fall line, drive until level - instead of DECOY_BACKUP mm blind backwards (false: the sixth round) (seventh round)
     DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
     TILT_HOLD: bool = True  # no wall-signal turn while tilted samples are being counted (false: turn at once, thesis)
     STALL_TICKS: int = 200  # ticks of a back-up without odometry change that end it (0: thesis, back up until the distance) [0, 1000]
@@ -126,6 +129,7 @@ statechart:
     dy1: float = 0.0  # cells
     dx2: float = 0.0  # cells, foot of the second remembered dead end (even decoys)
     dy2: float = 0.0  # cells
+    dn_h: float = 0.0  # deg, the downhill heading off a dead end's foot (DECOY_DOWN)
     stall: int = 0  # ticks of the current back-up without a change of netDistance
     last_d: int = 0  # mm, netDistance at the last tick of the current back-up
     fx: float = 0.0  # cells, where the current wall follow began (FOLLOW_CLOSE)
@@ -359,6 +363,13 @@ statechart:
                   stall = 0
                   last_d = netDistance
                 transitions:
+                  # change DECOY_DOWN (seventh round): a back-up from a dead end's foot goes down its fall
+                  # line instead, from the first tick (one tick of the back-up's command, < 0.1 mm). Blind,
+                  # it reversed the heading the follower or a Turn had left on the foot, and backed up the
+                  # board: 13 of the 14 falls on the 1 600 design worlds (design 3751 at 548.4 s: z 0 -> 0.03 m)
+                  - target: Decoy Stop
+                    guard: DECOY_DOWN and backup == DECOY_BACKUP
+                    priority: 1
                   # change REBUMP_BACKUP: pinned (bump after bump with no drive between) backs up further
                   - target: Bump Turn
                     guard: abs(netDistance - d0) >= backup or (STALL_TICKS > 0 and stall >= STALL_TICKS)
@@ -377,6 +388,74 @@ statechart:
                     action: |
                       stall = 0
                       last_d = netDistance
+              - name: Decoy Stop
+                # change DECOY_DOWN: stand still until the stop's deceleration has passed (AIM_SETTLE), then
+                # smooth the tilt (AIM_TICKS); still tilted: turn down the fall line, else choose on the grid
+                on entry: |
+                  leftWheelSpeed = 0
+                  rightWheelSpeed = 0
+                  n = 0
+                  ax_f = accelX
+                  ay_f = accelY
+                transitions:
+                  - target: Decoy Turn
+                    guard: n >= AIM_SETTLE + AIM_TICKS and hill_detected(ax_f, ay_f)
+                    action: |
+                      dn_h = wrap180(netAngle + math.degrees(math.atan2(-ay_f, -ax_f)))
+                      turn_sign = turn_direction(dn_h, netAngle)
+                  - target: Turn
+                    guard: n >= AIM_SETTLE + AIM_TICKS and not hill_detected(ax_f, ay_f)
+                    action: |
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
+                  - guard: not play
+                    priority: -1
+                    action: |
+                      n = n + 1
+                      if n > AIM_SETTLE:
+                          ax_f = ax_f + ACCEL_FILTER * (accelX - ax_f)
+                          ay_f = ay_f + ACCEL_FILTER * (accelY - ay_f)
+              - name: Decoy Turn
+                # the shorter way to the downhill heading, slowly (on the board, as Turn Down)
+                on entry: |
+                  leftWheelSpeed = -turn_sign * CLIMB_TURN_SPEED
+                  rightWheelSpeed = turn_sign * CLIMB_TURN_SPEED
+                transitions:
+                  - target: Decoy Drive
+                    guard: wrap180(dn_h - netAngle) * turn_sign <= TURN_TOLERANCE
+                    action: |
+                      d0 = netDistance
+                      h0 = wrap180(netAngle)
+              - name: Decoy Drive
+                # downhill until level (Drive Down's FLAT_TICKS after DOWN_SETTLE), or a bump, an edge or
+                # DECOY_BACKUP mm; then the grid chooses, the uphill heading blocked
+                on entry: |
+                  leftWheelSpeed = CLIMB_SPEED
+                  rightWheelSpeed = CLIMB_SPEED
+                  n = 0
+                  flat = 0
+                transitions:
+                  - target: Turn
+                    guard: (n >= DOWN_SETTLE and flat + 1 >= FLAT_TICKS and not hill_detected(accelX, accelY)) or abs(netDistance - d0) >= DECOY_BACKUP or bumpLeft or bumpRight or cliffLeft or cliffFrontLeft or cliffFrontRight or cliffRight
+                    action: |
+                      mark_track(x, y, h0, abs(netDistance - d0))
+                      x = advance_x(x, h0, abs(netDistance - d0))
+                      y = advance_y(y, h0, abs(netDistance - d0))
+                      blocked = wrap180(dn_h + 180.0)
+                      target = choose_heading(x, y, blocked)
+                      turn_sign = turn_direction(target, netAngle)
+                      tilt = 0
+                  - guard: not play and not hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      flat = flat + 1
+                      n = n + 1
+                  - guard: not play and hill_detected(accelX, accelY)
+                    priority: -1
+                    action: |
+                      flat = 0
+                      n = n + 1
               - name: Bump Turn
                 # thesis 3.2.4: turn toward the obstacle until the wall sensor sees it (search.yaml)
                 on entry: |

@@ -1,0 +1,17 @@
+# Seventh round's evaluation: fresh held-out 31001-31200, declared with its twin set (29001-29200) before
+# either ran (chart at the commit that adds these specs, DECOY_DOWN on by default); both are reported. Family
+# mixed, never used or looked at in design or tuning; thesis faults, 5 cm / 10 deg start jitter, 3 600 s cap.
+# Decision rule, declared here: DECOY_DOWN stays the default unless, paired over the pooled 400 worlds,
+# holdout*-no-decoy-down wins more worlds than holdout*-improved.
+name: holdout31-thesis
+description: "Issue 11 seventh round held-out evaluation: thesis controller, mixed worlds 31001-31200"
+controller:
+  kind: c
+worlds: [{generate: {seeds: [31001, 31201], family: mixed}}]
+seeds: 1
+faults: thesis
+start_jitter:
+  position_sd: 0.05     # m
+  heading_sd_deg: 10.0
+max_time: 3600          # s
+batch: 10
