@@ -1,0 +1,89 @@
+"""The improved controller's seventh-round change DECOY_DOWN (docs/improved.md), closed loop.
+
+A lasting tilt near a remembered dead end's foot used to start a blind back-up of DECOY_BACKUP mm: it
+reversed whatever heading the follower or a Turn had left on the foot and often backed up the board and
+off its side (13 of the 14 falls on the 1 600 design worlds). With DECOY_DOWN the robot stands, measures
+the tilt, turns down the fall line (Decoy Turn) and drives until level (Decoy Drive). Design world
+``mixed`` 2025 (decoys, a fall in the sixth round's chart) and 2030 have such episodes in their first
+900 s; held-out worlds are not used here.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from generator.equivalence import Lockstep
+from runtime.sismic_controller import SismicController
+from sim.config import SimConfig
+from sim.controllers import create_controller
+from sim.mission import MissionResult, run_missions, start_jitter
+from sim.world.generate import generate_world
+from tests.chart_bench import CHARTS
+
+CHART = CHARTS / "improved.yaml"
+WORLDS = (2025, 2030)
+
+
+def mission(world_seed: int, params: dict[str, str] | None = None) -> MissionResult:
+    """The design world's sweep mission (thesis faults, 5 cm / 10 deg jitter, seed 0), 900 s, C."""
+    world = generate_world(seed=world_seed, family="mixed")
+    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
+    controller = create_controller("c", n=1, chart=CHART, params=params)
+    (result,) = run_missions(world, controller, seeds=[0], faults="thesis", max_time=900.0,
+                             start_poses=[pose], record=True)
+    return result
+
+
+def episodes(result: MissionResult, state: str) -> list[tuple[int, int]]:
+    """(first tick, first tick after) of every stay in ``state``."""
+    assert result.trace is not None
+    labels = list(result.trace.state_labels)
+    inside = np.array([labels[s] == state for s in result.trace.state])
+    edges = np.flatnonzero(np.diff(np.concatenate([[False], inside, [False]]).astype(np.int8)))
+    return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+
+
+@pytest.mark.parametrize("world_seed", WORLDS)
+def test_off_a_dead_ends_foot_the_robot_goes_down_never_up(world_seed: int) -> None:
+    result = mission(world_seed)
+    assert result.trace is not None
+    z = result.trace.pose[:, 2]
+    drives = episodes(result, "Decoy Drive")
+    assert drives, "no dead-end foot met in the first 900 s"
+    for a, b in drives:
+        end = min(b, len(z) - 1)
+        assert z[end] <= z[a] + 0.005, f"Decoy Drive {a}-{b} climbed {z[a]:.3f} -> {z[end]:.3f} m"
+    # each Decoy Turn ends facing down: the tilt is then pitch (accelX < 0), not roll
+    accel_x = result.trace.inputs["accelX"]
+    for a, _ in drives:
+        assert accel_x[a] < -0.05, f"Decoy Drive at tick {a} faces across the slope ({accel_x[a]:+.3f} g)"
+    assert result.outcome != "fell"
+
+
+def test_the_blind_back_up_it_replaces_backed_up_the_board_and_fell() -> None:
+    """The defect, on the sixth round's chart (DECOY_DOWN=false): a back-up climbs ≥ 3 cm, then a fall."""
+    result = mission(2025, {"DECOY_DOWN": "false"})
+    assert result.trace is not None
+    z = result.trace.pose[:, 2]
+    rises = [float(z[min(b, len(z) - 1)] - z[a]) for a, b in episodes(result, "Bump Backup")]
+    assert max(rises) >= 0.03
+    assert result.outcome == "fell"
+    assert not episodes(result, "Decoy Stop")
+
+
+def test_sismic_and_c_agree_through_the_decoy_states() -> None:
+    """Lockstep (generator.equivalence) on design world 2025 until past its first Decoy Drive."""
+    world = generate_world(seed=2025, family="mixed")
+    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
+    config = SimConfig()
+    reference = SismicController(1, chart=CHART, params={}, period_s=config.dt)
+    other = create_controller("c", n=1, chart=CHART, seed=0)
+    lockstep = Lockstep(reference, other, period_s=config.dt)
+    first = episodes(mission(2025), "Decoy Drive")[0][1]
+    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis",
+                 max_time=(first + 200) * config.dt, start_poses=[pose])
+    assert lockstep.divergence is None, lockstep.divergence
+    assert int(lockstep.compared[0]) >= first
