@@ -23,6 +23,7 @@
 #                  the default - on fresh worlds it lost more missions than it won (5 / 11, not significant).
 #   DECOY_DOWN     off a remembered dead end's foot (a lasting tilt there) down its fall line until level,
 #                  not DECOY_BACKUP mm blind backwards, which backed up the board and off it (seventh round).
+#                  DECOY_EDGE: its turn backs up a little when the forward-moving wheel's cliff sensor fires.
 # Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
 # since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
 statechart:
@@ -90,6 +91,8 @@ statechart:
     DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
     SEARCH_CLIFFS: bool = True  # a cliff sensor in the search is an obstacle, as a bump (false: thesis, the search reacts to bumps and the wall sensor only)
     DECOY_DOWN: bool = True  # off a remembered dead end's foot downhill - stand, measure the tilt, turn down the fall line, drive until level - instead of DECOY_BACKUP mm blind backwards (false: the sixth round) (seventh round)
+    DECOY_EDGE: int = 3  # back-ups of DECOY_EDGE_BACK mm a Decoy Turn may make when the side cliff sensor of its forward-moving wheel fires (0: none, the seventh round's first chart) [0, 100]
+    DECOY_EDGE_BACK: int = 50  # mm [1, 1000]
     DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
     TILT_HOLD: bool = True  # no wall-signal turn while tilted samples are being counted (false: turn at once, thesis)
     STALL_TICKS: int = 200  # ticks of a back-up without odometry change that end it (0: thesis, back up until the distance) [0, 1000]
@@ -130,6 +133,7 @@ statechart:
     dx2: float = 0.0  # cells, foot of the second remembered dead end (even decoys)
     dy2: float = 0.0  # cells
     dn_h: float = 0.0  # deg, the downhill heading off a dead end's foot (DECOY_DOWN)
+    dedge: int = 0  # edge back-ups of the current Decoy Turn (DECOY_EDGE)
     stall: int = 0  # ticks of the current back-up without a change of netDistance
     last_d: int = 0  # mm, netDistance at the last tick of the current back-up
     fx: float = 0.0  # cells, where the current wall follow began (FOLLOW_CLOSE)
@@ -403,6 +407,7 @@ statechart:
                     action: |
                       dn_h = wrap180(netAngle + math.degrees(math.atan2(-ay_f, -ax_f)))
                       turn_sign = turn_direction(dn_h, netAngle)
+                      dedge = 0
                   - target: Turn
                     guard: n >= AIM_SETTLE + AIM_TICKS and not hill_detected(ax_f, ay_f)
                     action: |
@@ -424,9 +429,40 @@ statechart:
                 transitions:
                   - target: Decoy Drive
                     guard: wrap180(dn_h - netAngle) * turn_sign <= TURN_TOLERANCE
+                    priority: 2
                     action: |
                       d0 = netDistance
                       h0 = wrap180(netAngle)
+                  # change DECOY_EDGE: the wheel that moves forward in the turn (the left one turning
+                  # clockwise) drove over the side edge its cliff sensor had seen for 1.5 s; a dropped drive
+                  # wheel has no traction and the robot then pivots about it (design 2510 at 1 715.6 s)
+                  - target: Decoy Back
+                    guard: dedge < DECOY_EDGE and ((turn_sign < 0 and (cliffLeft or cliffFrontLeft)) or (turn_sign > 0 and (cliffRight or cliffFrontRight)))
+                    priority: 1
+                    action: |
+                      dedge = dedge + 1
+                      d0 = netDistance
+              - name: Decoy Back
+                # change DECOY_EDGE: back up DECOY_EDGE_BACK mm, away from the edge ahead of that wheel
+                on entry: |
+                  leftWheelSpeed = -CLIMB_TURN_SPEED
+                  rightWheelSpeed = -CLIMB_TURN_SPEED
+                  stall = 0
+                  last_d = netDistance
+                transitions:
+                  - target: Decoy Turn
+                    guard: abs(netDistance - d0) >= DECOY_EDGE_BACK or (STALL_TICKS > 0 and stall >= STALL_TICKS)
+                    action: |
+                      x = advance_x(x, wrap180(netAngle), -abs(netDistance - d0))
+                      y = advance_y(y, wrap180(netAngle), -abs(netDistance - d0))
+                  - guard: not play and netDistance == last_d
+                    priority: -1
+                    action: stall = stall + 1
+                  - guard: not play and netDistance != last_d
+                    priority: -1
+                    action: |
+                      stall = 0
+                      last_d = netDistance
               - name: Decoy Drive
                 # downhill until level (Drive Down's FLAT_TICKS after DOWN_SETTLE), or a bump, an edge or
                 # DECOY_BACKUP mm; then the grid chooses, the uphill heading blocked

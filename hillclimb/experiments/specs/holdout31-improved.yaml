@@ -5,9 +5,12 @@
 # holdout*-no-decoy-down wins more worlds than holdout*-improved.
 name: holdout31-improved
 description: "Issue 11 seventh round held-out evaluation: improved controller, mixed worlds 31001-31200"
+# DECOY_EDGE (added after this set ran, evaluated on holdout33/35) is pinned off, so the spec re-runs what ran.
 controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
+settings:
+  - {DECOY_EDGE: 0}
 worlds: [{generate: {seeds: [31001, 31201], family: mixed}}]
 seeds: 1
 faults: thesis

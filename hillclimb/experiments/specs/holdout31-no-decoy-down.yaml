@@ -9,7 +9,7 @@ controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
 settings:
-  - {DECOY_DOWN: false}
+  - {DECOY_DOWN: false, DECOY_EDGE: 0}
 worlds: [{generate: {seeds: [31001, 31201], family: mixed}}]
 seeds: 1
 faults: thesis

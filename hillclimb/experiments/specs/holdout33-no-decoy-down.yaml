@@ -1,0 +1,21 @@
+# Seventh round's second evaluation: fresh held-out 33001-33200, declared with its twin set (35001-35200)
+# before either ran (chart at the commit that adds these specs: DECOY_DOWN with DECOY_EDGE 3, the latter designed
+# on design worlds after holdout29/31 had run); both are reported. Family mixed, never used or looked at in
+# design or tuning; thesis faults, 5 cm / 10 deg start jitter, 3 600 s cap. Decision rule, declared here:
+# DECOY_EDGE 3 stays the default unless, paired over the pooled 400 worlds, holdout*-no-decoy-edge wins more
+# worlds than holdout*-improved.
+name: holdout33-no-decoy-down
+description: "Issue 11 seventh round held-out evaluation: improved controller, DECOY_DOWN=false (the sixth round's chart), mixed worlds 33001-33200"
+controller:
+  kind: c
+  chart: ../../../statecharts/charts/improved.yaml
+settings:
+  - {DECOY_DOWN: false}
+worlds: [{generate: {seeds: [33001, 33201], family: mixed}}]
+seeds: 1
+faults: thesis
+start_jitter:
+  position_sd: 0.05     # m
+  heading_sd_deg: 10.0
+max_time: 3600          # s
+batch: 10
