@@ -5,7 +5,8 @@ reversed whatever heading the follower or a Turn had left on the foot and often 
 off its side (13 of the 14 falls on the 1 600 design worlds). With DECOY_DOWN the robot stands, measures
 the tilt, turns down the fall line (Decoy Turn) and drives until level (Decoy Drive). Design world
 ``mixed`` 2025 (decoys, a fall in the sixth round's chart) and 2030 have such episodes in their first
-900 s; held-out worlds are not used here.
+900 s; held-out worlds are not used here. The option DECOY_EDGE (a Decoy Turn backs up when the side
+cliff sensor of its forward-moving wheel fires) is tested on design world 2510.
 """
 
 from __future__ import annotations
@@ -87,3 +88,26 @@ def test_sismic_and_c_agree_through_the_decoy_states() -> None:
                  max_time=(first + 200) * config.dt, start_poses=[pose])
     assert lockstep.divergence is None, lockstep.divergence
     assert int(lockstep.compared[0]) >= first
+
+
+def test_the_decoy_edge_option_keeps_the_turning_wheel_off_the_side_edge() -> None:
+    """Design 2510 (DECOY_EDGE, an option): at 1 715.6 s the Decoy Turn's forward-moving left wheel drives
+    over the side edge its cliff sensor has seen since 1 714.1 s and drops (the robot then pivots about it
+    and falls); with DECOY_EDGE=3 the turn backs up first and no drive wheel drops in a Decoy Turn."""
+
+    def dropped_in_turn(result: MissionResult) -> int:
+        assert result.trace is not None
+        inputs = result.trace.inputs
+        drop = (inputs["wheeldropLeft"] > 0) | (inputs["wheeldropRight"] > 0)
+        return sum(int(drop[a:b].sum()) for a, b in episodes(result, "Decoy Turn"))
+
+    world = generate_world(seed=2510, family="mixed")
+    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
+    results = {}
+    for edge in ("0", "3"):
+        controller = create_controller("c", n=1, chart=CHART, params={"DECOY_EDGE": edge})
+        (results[edge],) = run_missions(world, controller, seeds=[0], faults="thesis", max_time=1800.0,
+                                        start_poses=[pose], record=True)
+    assert dropped_in_turn(results["0"]) > 0 and results["0"].outcome == "fell"
+    assert episodes(results["3"], "Decoy Back")
+    assert dropped_in_turn(results["3"]) == 0

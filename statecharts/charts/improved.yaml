@@ -23,7 +23,8 @@
 #                  the default - on fresh worlds it lost more missions than it won (5 / 11, not significant).
 #   DECOY_DOWN     off a remembered dead end's foot (a lasting tilt there) down its fall line until level,
 #                  not DECOY_BACKUP mm blind backwards, which backed up the board and off it (seventh round).
-#                  DECOY_EDGE: its turn backs up a little when the forward-moving wheel's cliff sensor fires.
+#                  Option DECOY_EDGE (README): the turn backs up a little when the forward-moving wheel's cliff
+#                  sensor fires - 7 / 0 design worlds, 0 / 2 fresh ones, so not the default.
 # Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
 # since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
 statechart:
@@ -91,7 +92,7 @@ statechart:
     DECOY_RADIUS: float = 4.0  # cells: a tilt this close to a remembered dead end's foot is a wall, not a hill [0.0, 100.0]
     SEARCH_CLIFFS: bool = True  # a cliff sensor in the search is an obstacle, as a bump (false: thesis, the search reacts to bumps and the wall sensor only)
     DECOY_DOWN: bool = True  # off a remembered dead end's foot downhill - stand, measure the tilt, turn down the fall line, drive until level - instead of DECOY_BACKUP mm blind backwards (false: the sixth round) (seventh round)
-    DECOY_EDGE: int = 3  # back-ups of DECOY_EDGE_BACK mm a Decoy Turn may make when the side cliff sensor of its forward-moving wheel fires (0: none, the seventh round's first chart) [0, 100]
+    DECOY_EDGE: int = 0  # back-ups of DECOY_EDGE_BACK mm a Decoy Turn may make when the side cliff sensor of its forward-moving wheel fires (0: none; 3: the option - design 7 worlds won / 0 lost, fresh 0 / 2, so not the default) [0, 100]
     DECOY_EDGE_BACK: int = 50  # mm [1, 1000]
     DECOY_BACKUP: int = 300  # mm backed away from a remembered dead end's foot [1, 5000]
     TILT_HOLD: bool = True  # no wall-signal turn while tilted samples are being counted (false: turn at once, thesis)

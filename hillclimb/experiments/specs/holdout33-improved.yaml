@@ -6,9 +6,13 @@
 # worlds than holdout*-improved.
 name: holdout33-improved
 description: "Issue 11 seventh round held-out evaluation: improved controller, mixed worlds 33001-33200"
+# It ran with DECOY_EDGE 3 as the default; by the rule above DECOY_EDGE went back to 0 afterwards (no-decoy-edge won
+# 2 worlds, this 0), so the value that ran is pinned here.
 controller:
   kind: c
   chart: ../../../statecharts/charts/improved.yaml
+settings:
+  - {DECOY_EDGE: 3}
 worlds: [{generate: {seeds: [33001, 33201], family: mixed}}]
 seeds: 1
 faults: thesis

@@ -1,5 +1,5 @@
-# Issue 11, seventh round: the chart's defaults (DECOY_DOWN on, DECOY_EDGE 3), DECOY_EDGE 0 (the round's first
-# chart), DECOY_DOWN off (the sixth round's chart)
+# Issue 11, seventh round: the chart's defaults (DECOY_DOWN on), the option DECOY_EDGE 3, DECOY_DOWN off (the
+# sixth round's chart)
 # and the faster follower probed this round (FOLLOW_SPEED 350 / 425, with and without DECOY_DOWN), on the
 # same 1 600 DESIGN worlds as improved-ablation-round5.yaml (family mixed 2000-2599 and 3000-3999; [A, B]
 # is half-open), never a held-out set; same faults, jitter and 3 600 s cap as the held-out specs.
@@ -10,7 +10,7 @@ controller:
   chart: ../../../statecharts/charts/improved.yaml
 settings:
   - {}
-  - {DECOY_EDGE: 0}
+  - {DECOY_EDGE: 3}
   - {DECOY_DOWN: false}
   - {FOLLOW_SPEED: 350}
   - {FOLLOW_SPEED: 350, DECOY_DOWN: false}
