@@ -1,13 +1,13 @@
-"""The README's DECOY_DOWN picture pair: design world ``mixed`` 2025 as the sweep runs it (seed 0, thesis
-faults, 5 cm / 10 deg jitter, generated C), with the sixth round's chart (``DECOY_DOWN=false``) and the
-seventh round's, 240 s on, zoomed on the decoy's foot. The two runs are identical until the tilt there.
+"""The README's DECOY_DOWN picture pair: design world ``mixed`` 2025, seed 0, re-run with a trace exactly as
+the sweep ``improved-ablation-round7`` runs it (its task: thesis faults, 5 cm / 10 deg jitter, generated C,
+3 600 s), with the sixth round's chart (setting ``DECOY_DOWN=false``) and the defaults, 240 s on, zoomed on
+the decoy's foot. The two runs are identical until the tilt there.
 
 Run: ``python scripts/decoy_down_pictures.py [OUT_DIR]`` (default ``docs/images``).
 """
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
@@ -16,27 +16,26 @@ import numpy as np
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from sim.controllers import create_controller  # noqa: E402
-from sim.mission import run_missions, start_jitter  # noqa: E402
-from sim.world.generate import generate_world  # noqa: E402
+from hillclimb.experiments.spec import load_spec  # noqa: E402
+from hillclimb.experiments.tasks import MissionTask, load_task_world, run_missions_of  # noqa: E402
 from sim.world.picture import world_figure  # noqa: E402
 
-CHART = REPO / "statecharts" / "charts" / "improved.yaml"
-RUNS = (
-    ("sixth", {"DECOY_DOWN": "false"}, 281.0,
+SPEC, WORLD, SEED = "improved-ablation-round7", 'generated:2025{"family": "mixed"}', 0
+RUNS = (  # picture, the spec's setting key, last second shown, title
+    ("sixth", "DECOY_DOWN=false", 281.0,
      "sixth round's chart (DECOY_DOWN=false): blind back-up up the board, fell at 280.9 s"),
-    ("seventh", None, 300.0, "seventh round (DECOY_DOWN): stop, turn down the fall line, drive off level"),
+    ("seventh", "", 300.0, "seventh round (DECOY_DOWN): stop, turn down the fall line, drive off level"),
 )
 
 
 def main() -> int:
     out_dir = Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "docs" / "images"
-    world = generate_world(seed=2025, family="mixed")
-    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
-    for key, params, until, label in RUNS:
-        controller = create_controller("c", n=1, chart=CHART, params=params)
-        (result,) = run_missions(world, controller, seeds=[0], faults="thesis", max_time=3600.0,
-                                 start_poses=[pose], record=True)
+    spec = load_spec(SPEC)
+    settings = {s.key: s for s in spec.settings}
+    world_ref = next(w for w in spec.worlds if w.label == WORLD)
+    world = load_task_world(world_ref)
+    for key, setting, until, label in RUNS:
+        (result,) = run_missions_of(MissionTask.of(spec, settings[setting], world_ref, (SEED,)), record=True)
         assert result.trace is not None
         shown = (result.trace.time >= 240.0) & (result.trace.time <= until)
         fig = world_figure(world, trajectory=np.asarray(result.trace.pose[shown, :2]),
