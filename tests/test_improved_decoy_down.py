@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 import pytest
+from test_improved_recovery import Bench, bump_into_backup
 
 from generator.equivalence import Lockstep
 from runtime.sismic_controller import SismicController
@@ -111,3 +112,11 @@ def test_the_decoy_edge_option_keeps_the_turning_wheel_off_the_side_edge() -> No
     assert dropped_in_turn(results["0"]) > 0 and results["0"].outcome == "fell"
     assert episodes(results["3"], "Decoy Back")
     assert dropped_in_turn(results["3"]) == 0
+
+
+def test_only_a_back_up_from_a_dead_ends_foot_goes_down_the_fall_line() -> None:
+    """An ordinary bump's back-up stays a back-up even when its length equals DECOY_BACKUP (here
+    BACKUP_DISTANCE 300): the hand-over to Decoy Stop follows where the back-up was chosen, not its mm."""
+    b = Bench(BACKUP_DISTANCE="300", REBUMP_BACKUP="0")
+    bump_into_backup(b)
+    assert {b.tick() for _ in range(20)} == {"Bump Backup"}

@@ -133,6 +133,7 @@ statechart:
     dy1: float = 0.0  # cells
     dx2: float = 0.0  # cells, foot of the second remembered dead end (even decoys)
     dy2: float = 0.0  # cells
+    off_foot: bool = False  # the current Bump Backup leaves a remembered dead end's foot (DECOY_DOWN)
     dn_h: float = 0.0  # deg, the downhill heading off a dead end's foot (DECOY_DOWN)
     dedge: int = 0  # edge back-ups of the current Decoy Turn (DECOY_EDGE)
     stall: int = 0  # ticks of the current back-up without a change of netDistance
@@ -231,6 +232,7 @@ statechart:
                       mark_obstacle(x, y, blocked)
                       rebump = 0
                       backup = DECOY_BACKUP
+                      off_foot = True
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
@@ -293,6 +295,7 @@ statechart:
                       mark_obstacle(x, y, blocked)
                       rebump = 0
                       backup = DECOY_BACKUP
+                      off_foot = True
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
@@ -368,17 +371,19 @@ statechart:
                   stall = 0
                   last_d = netDistance
                 transitions:
-                  # change DECOY_DOWN (seventh round): a back-up from a dead end's foot goes down its fall
-                  # line instead, from the first tick (one tick of the back-up's command, < 0.1 mm). Blind,
-                  # it reversed the heading the follower or a Turn had left on the foot, and backed up the
-                  # board: 13 of the 14 falls on the 1 600 design worlds (design 3751 at 548.4 s: z 0 -> 0.03 m)
+                  # change DECOY_DOWN (seventh round): a back-up from a dead end's foot (off_foot, set where
+                  # DECOY_BACKUP is chosen) goes down its fall line instead, from the first tick (one tick
+                  # of the back-up's command, < 0.1 mm). Blind, it reversed the heading the follower or a
+                  # Turn had left on the foot, and backed up the board: 13 of the 14 falls on the 1 600
+                  # design worlds (design 3751 at 548.4 s: z 0 -> 0.03 m)
                   - target: Decoy Stop
-                    guard: DECOY_DOWN and backup == DECOY_BACKUP
+                    guard: DECOY_DOWN and off_foot
                     priority: 1
                   # change REBUMP_BACKUP: pinned (bump after bump with no drive between) backs up further
                   - target: Bump Turn
                     guard: abs(netDistance - d0) >= backup or (STALL_TICKS > 0 and stall >= STALL_TICKS)
                     action: |
+                      off_foot = False
                       mark_track(x, y, h0 + 180.0, abs(netDistance - d0))
                       x = advance_x(x, h0, -abs(netDistance - d0))
                       y = advance_y(y, h0, -abs(netDistance - d0))
@@ -402,6 +407,7 @@ statechart:
                   n = 0
                   ax_f = accelX
                   ay_f = accelY
+                  off_foot = False
                 transitions:
                   - target: Decoy Turn
                     guard: n >= AIM_SETTLE + AIM_TICKS and hill_detected(ax_f, ay_f)
@@ -483,16 +489,14 @@ statechart:
                       target = choose_heading(x, y, blocked)
                       turn_sign = turn_direction(target, netAngle)
                       tilt = 0
-                  - guard: not play and not hill_detected(accelX, accelY)
+                  - guard: not play
                     priority: -1
                     action: |
-                      flat = flat + 1
                       n = n + 1
-                  - guard: not play and hill_detected(accelX, accelY)
-                    priority: -1
-                    action: |
-                      flat = 0
-                      n = n + 1
+                      if hill_detected(accelX, accelY):
+                          flat = 0
+                      else:
+                          flat = flat + 1
               - name: Bump Turn
                 # thesis 3.2.4: turn toward the obstacle until the wall sensor sees it (search.yaml)
                 on entry: |
@@ -572,6 +576,7 @@ statechart:
                       mark_obstacle(x, y, blocked)
                       rebump = 0
                       backup = DECOY_BACKUP
+                      off_foot = True
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
@@ -659,6 +664,7 @@ statechart:
                       mark_obstacle(x, y, blocked)
                       rebump = 0
                       backup = DECOY_BACKUP
+                      off_foot = True
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
@@ -744,6 +750,7 @@ statechart:
                       mark_obstacle(x, y, blocked)
                       rebump = 0
                       backup = DECOY_BACKUP
+                      off_foot = True
                       d0 = netDistance
                       h0 = wrap180(netAngle)
                       tilt = 0
