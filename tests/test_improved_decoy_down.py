@@ -11,6 +11,7 @@ cliff sensor of its forward-moving wheel fires) is tested on design world 2510.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -18,6 +19,8 @@ import pytest
 from test_improved_recovery import Bench, bump_into_backup
 
 from generator.equivalence import Lockstep
+from hillclimb.experiments.spec import load_spec
+from hillclimb.experiments.tasks import MissionTask, run_missions_of
 from runtime.sismic_controller import SismicController
 from sim.config import SimConfig
 from sim.controllers import create_controller
@@ -29,13 +32,13 @@ CHART = CHARTS / "improved.yaml"
 WORLDS = (2025, 2030)
 
 
-def mission(world_seed: int, params: dict[str, str] | None = None) -> MissionResult:
-    """The design world's sweep mission (thesis faults, 5 cm / 10 deg jitter, seed 0), 900 s, C."""
-    world = generate_world(seed=world_seed, family="mixed")
-    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
-    controller = create_controller("c", n=1, chart=CHART, params=params)
-    (result,) = run_missions(world, controller, seeds=[0], faults="thesis", max_time=900.0,
-                             start_poses=[pose], record=True)
+def mission(world_seed: int, setting: str = "", max_time: float = 900.0) -> MissionResult:
+    """Seed 0 of design world ``world_seed`` under ``setting`` (a setting key of the spec), run as the sweep
+    ``improved-ablation-round7`` runs it (thesis faults, 5 cm / 10 deg jitter, C), up to ``max_time`` s."""
+    spec = load_spec("improved-ablation-round7")
+    world = next(w for w in spec.worlds if w.seed == world_seed)
+    task = MissionTask.of(spec, next(s for s in spec.settings if s.key == setting), world, (0,))
+    (result,) = run_missions_of(dataclasses.replace(task, max_time=max_time), record=True)
     return result
 
 
@@ -67,7 +70,7 @@ def test_off_a_dead_ends_foot_the_robot_goes_down_never_up(world_seed: int) -> N
 
 def test_the_blind_back_up_it_replaces_backed_up_the_board_and_fell() -> None:
     """The defect, on the sixth round's chart (DECOY_DOWN=false): a back-up climbs ≥ 3 cm, then a fall."""
-    result = mission(2025, {"DECOY_DOWN": "false"})
+    result = mission(2025, "DECOY_DOWN=false")
     assert result.trace is not None
     z = result.trace.pose[:, 2]
     rises = [float(z[min(b, len(z) - 1)] - z[a]) for a, b in episodes(result, "Bump Backup")]
@@ -102,13 +105,7 @@ def test_the_decoy_edge_option_keeps_the_turning_wheel_off_the_side_edge() -> No
         drop = (inputs["wheeldropLeft"] > 0) | (inputs["wheeldropRight"] > 0)
         return sum(int(drop[a:b].sum()) for a, b in episodes(result, "Decoy Turn"))
 
-    world = generate_world(seed=2510, family="mixed")
-    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
-    results = {}
-    for edge in ("0", "3"):
-        controller = create_controller("c", n=1, chart=CHART, params={"DECOY_EDGE": edge})
-        (results[edge],) = run_missions(world, controller, seeds=[0], faults="thesis", max_time=1800.0,
-                                        start_poses=[pose], record=True)
+    results = {edge: mission(2510, setting, 1800.0) for edge, setting in (("0", ""), ("3", "DECOY_EDGE=3"))}
     assert dropped_in_turn(results["0"]) > 0 and results["0"].outcome == "fell"
     assert episodes(results["3"], "Decoy Back")
     assert dropped_in_turn(results["3"]) == 0
