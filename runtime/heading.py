@@ -10,6 +10,14 @@ diagonal NE ray sums four cells), and is scored
     sum of the cell values before the first −1 (or the whole reach)
     + highest grid value × (cells of the reach not summed)   — only when a −1 ended it.
 
+With ``min_free > 0`` (the improved chart's ``RAY_MIN_FREE``) a ray is scored instead by the mean
+visits of the cells it sums, scaled to the reach, ``floor(sum · reach / summed)``, when at least
+``min_free`` cells run free before an obstacle, and ranks after every such ray otherwise (``2 · highest
+· reach + cells missing``). The thesis penalty prices every ray that meets an obstacle at the highest
+count per missing cell; late in a long search (highest 20 and more) that fences off an unvisited room
+interior behind a few obstacle marks, and the robot shuttles along its own corridors
+(docs/navigation.md, eighth round).
+
 The lowest score wins. **Ties**: the candidate turning farthest away from the blocked heading
 (``|wrap180(k·360/n − blocked)|`` largest; away from the wall, no wall hugging, thesis 1), then the
 counter-clockwise one of a symmetric pair. Deviations from Figure 3.5 are listed in
@@ -55,8 +63,10 @@ def is_lattice_heading(heading_deg: float, n: int, *, tolerance_deg: float = 1e-
     return math.fabs(wrap180(heading_deg - k * (360.0 / n))) <= tolerance_deg
 
 
-def ray_score(grid: NavigationGrid, x: float, y: float, heading_deg: float, reach: int, highest: int) -> int:
-    """Score of one ray from ``(x, y)`` (Figure 3.5's inner loop, intent as in 3.2.2).
+def ray_score(grid: NavigationGrid, x: float, y: float, heading_deg: float, reach: int, highest: int,
+              min_free: int = 0) -> int:
+    """Score of one ray from ``(x, y)`` (Figure 3.5's inner loop, intent as in 3.2.2; ``min_free`` > 0:
+    the mean rule of the module docstring).
 
     Step ``i = 1 … reach`` reads ``(x ± i, y + i · slope)`` (x-major) or ``(x + i · slope, y ± i)``;
     offsets are computed as ``i · slope`` (never accumulated, so no rounding drift). Off-grid reads
@@ -85,13 +95,17 @@ def ray_score(grid: NavigationGrid, x: float, y: float, heading_deg: float, reac
                 break
             total += v
             summed += 1
+    if min_free > 0:
+        if summed < min_free:
+            return 2 * highest * reach + (reach - summed)
+        return (total * reach) // summed
     if summed < reach:
         total += highest * (reach - summed)
     return total
 
 
 def choose_heading(grid: NavigationGrid, x: float, y: float, blocked_heading_deg: float, *,
-                   n_directions: int, reach: int) -> float:
+                   n_directions: int, reach: int, min_free: int = 0) -> float:
     """The new heading (degrees in ``(-180, 180]``, one of the ``n_directions``) from ``(x, y)``.
 
     :param grid: the robot's grid.
@@ -101,6 +115,7 @@ def choose_heading(grid: NavigationGrid, x: float, y: float, blocked_heading_deg
     :param n_directions: number of directions (``N_DIRECTIONS``, ≥ 2: with one direction there is
         nothing left once the blocked one is skipped).
     :param reach: cells per ray (``floor(SEARCH_DISTANCE / CELL_SIZE)``).
+    :param min_free: ``RAY_MIN_FREE`` (0: Figure 3.5's score; see :func:`ray_score`).
     """
     step = 360.0 / n_directions
     skipped = direction_index(blocked_heading_deg, n_directions)
@@ -112,7 +127,7 @@ def choose_heading(grid: NavigationGrid, x: float, y: float, blocked_heading_deg
         if k == skipped:
             continue
         heading = k * step
-        score = ray_score(grid, x, y, heading, reach, highest)
+        score = ray_score(grid, x, y, heading, reach, highest, min_free)
         away = wrap180(heading - blocked_heading_deg)
         if best_k < 0 or score < best_score:
             better = True

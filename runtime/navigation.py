@@ -3,9 +3,10 @@
 :data:`NAVIGATION_FUNCTIONS` is the registry (name → :class:`FunctionSignature`) read by the loader's
 subset check and by the C generator. :class:`Navigation` holds one controller instance's grid and the
 parameters **bound at instance creation** (``GRID_CELLS``, ``CELL_SIZE``, ``N_DIRECTIONS``,
-``SEARCH_DISTANCE``, ``OBSTACLE_DISTANCE``, ``HILL_THRESHOLD``: read from the chart's declarations,
-so ``--param`` overrides reach them); :meth:`Navigation.functions` gives the callables to put into
-the sismic context. The C port makes these parameters compile-time constants of the generated file.
+``SEARCH_DISTANCE``, ``OBSTACLE_DISTANCE``, ``HILL_THRESHOLD`` and, when a chart declares it,
+``RAY_MIN_FREE``: read from the chart's declarations, so ``--param`` overrides reach them);
+:meth:`Navigation.functions` gives the callables to put into the sismic context. The C port makes these
+parameters compile-time constants of the generated file.
 
 All arithmetic is plain Python floats and :mod:`math` in the documented order (see
 ``runtime/grid.py``), so a C port against the same libm matches bit for bit.
@@ -64,7 +65,8 @@ NAVIGATION_FUNCTIONS: dict[str, FunctionSignature] = {
         _sig("choose_heading", "x: float, y: float, blocked_heading_deg: float", "float",
              "The heading (deg in (-180, 180], one of N_DIRECTIONS) with the lowest ray score from the "
              "centre of the robot's cell, "
-             "skipping the direction nearest blocked_heading_deg (thesis 3.2.2, Figure 3.5)."),
+             "skipping the direction nearest blocked_heading_deg (thesis 3.2.2, Figure 3.5; with "
+             "RAY_MIN_FREE > 0 a ray is scored by the mean visits of its free cells, runtime/heading.py)."),
         _sig("hill_detected", "ax: float, ay: float", "bool",
              "ax*ax + ay*ay >= HILL_THRESHOLD (thesis 3.2.3)."),
         _sig("advance_x", "x: float, heading_deg: float, distance_mm: float", "float",
@@ -79,11 +81,16 @@ NAVIGATION_FUNCTIONS: dict[str, FunctionSignature] = {
     )
 }
 
+#: largest RAY_MIN_FREE (HC_NAV_MAX_REACH of generator/c/navigation.h: a ray has no more cells)
+RAY_MIN_FREE_MAX = 1_000_000
+
 #: chart parameters the navigation functions are bound to, with the type each must have.
 BOUND_PARAMETERS: dict[str, type] = {
     "GRID_CELLS": int, "CELL_SIZE": float, "N_DIRECTIONS": int, "SEARCH_DISTANCE": float,
     "OBSTACLE_DISTANCE": float, "HILL_THRESHOLD": float,
 }
+#: bound parameters a chart may leave out, with their type and the value then used (the thesis's rule).
+OPTIONAL_PARAMETERS: dict[str, tuple[type, int]] = {"RAY_MIN_FREE": (int, 0)}
 
 
 #: parameters each navigation function reads (the pure angle helpers read none).
@@ -107,13 +114,17 @@ class Navigation:
     :param search_distance: ``SEARCH_DISTANCE``, mm (ray reach ``floor(SEARCH_DISTANCE / CELL_SIZE)``).
     :param obstacle_distance: ``OBSTACLE_DISTANCE``, mm from the robot centre to a detected obstacle.
     :param hill_threshold: ``HILL_THRESHOLD``, g².
+    :param ray_min_free: ``RAY_MIN_FREE`` (optional in a chart; 0, Figure 3.5's ray score, when absent).
     """
 
     def __init__(self, *, grid_cells: int = 161, cell_size: float = 350.0, n_directions: int = 18,
                  search_distance: float = 5000.0, obstacle_distance: float = 200.0,
-                 hill_threshold: float = 0.02) -> None:
+                 hill_threshold: float = 0.02, ray_min_free: int = 0) -> None:
         if n_directions < 2:
             raise ValueError(f"N_DIRECTIONS must be >= 2, got {n_directions}")
+        if not 0 <= ray_min_free <= RAY_MIN_FREE_MAX:
+            raise ValueError(f"RAY_MIN_FREE must be in [0, {RAY_MIN_FREE_MAX}], got {ray_min_free}")
+        self.ray_min_free = int(ray_min_free)
         self.grid = NavigationGrid(cells=grid_cells, cell_size=cell_size)
         self.cell_size = float(cell_size)
         self.n_directions = int(n_directions)
@@ -143,9 +154,17 @@ class Navigation:
                 raise ChartError(f"navigation needs parameter {name} ({kind.__name__}) declared in the "
                                  "preamble", file=source, field=name)
             got[name] = kind(value)
+        for name, (kind, _default) in OPTIONAL_PARAMETERS.items():
+            value = values.get(name)
+            if value is None:
+                continue
+            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= RAY_MIN_FREE_MAX:
+                raise ChartError(f"parameter {name} must be an int in [0, {RAY_MIN_FREE_MAX}], got {value!r}",
+                                 file=source, field=name)
+            got[name] = kind(value)
         keys = {"GRID_CELLS": "grid_cells", "CELL_SIZE": "cell_size", "N_DIRECTIONS": "n_directions",
                 "SEARCH_DISTANCE": "search_distance", "OBSTACLE_DISTANCE": "obstacle_distance",
-                "HILL_THRESHOLD": "hill_threshold"}
+                "HILL_THRESHOLD": "hill_threshold", "RAY_MIN_FREE": "ray_min_free"}
         return cls(**{keys[k]: v for k, v in got.items()})  # type: ignore[arg-type]
 
     # -- the registry's functions ----------------------------------------------------------------
@@ -184,7 +203,8 @@ class Navigation:
         cell (:meth:`NavigationGrid.cell_centre`)."""
         g = self.grid
         return choose_heading(g, g.cell_centre(float(x)), g.cell_centre(float(y)),
-                              float(blocked_heading_deg), n_directions=self.n_directions, reach=self.reach)
+                              float(blocked_heading_deg), n_directions=self.n_directions, reach=self.reach,
+                              min_free=self.ray_min_free)
 
     def hill_detected(self, ax: float, ay: float) -> bool:
         """Thesis 3.2.3: the squared tilt ``ax² + ay²`` reaches the threshold (≈ 8.1° at 0.02)."""

@@ -29,11 +29,13 @@ class NavStruct(ctypes.Structure):
     """``hc_nav_t`` (natural alignment, as in navigation.h)."""
 
     _fields_ = [("cells", _I), ("n_directions", _I), ("reach", _I), ("max_track_steps", _I),
-                ("cell_size", _D), ("offset", _D), ("obstacle_cells", _D), ("hill_threshold", _D)]
+                ("cell_size", _D), ("offset", _D), ("obstacle_cells", _D), ("hill_threshold", _D),
+                ("ray_min_free", _I)]
 
 
 _SIGNATURES = {
     "hc_nav_setup": (_I, [_P, _I, _D, _I, _D, _D, _D]),
+    "hc_nav_set_ray_min_free": (_I, [_P, _I]),
     "hc_nav_index": (_I, [_P, _D]),
     "hc_nav_read": (_I, [_P, _P, _D, _D]),
     "hc_nav_highest": (_I, [_P, _P]),
@@ -73,6 +75,7 @@ class CNav:
         code = lib.hc_nav_setup(ctypes.byref(self.nav), cells, nav.cell_size, nav.n_directions,
                                 search_distance, obstacle_distance, nav.hill_threshold)
         assert code == 0
+        assert lib.hc_nav_set_ray_min_free(ctypes.byref(self.nav), nav.ray_min_free) == 0
         self.grid = nav.grid.values.copy()  # C-order int32 [ix, iy]: the layout of the C array
         self.p = ctypes.byref(self.nav)
 
@@ -96,7 +99,8 @@ def scenarios(draw: st.DrawFn) -> tuple[Navigation, float, float]:
     obstacle = draw(st.sampled_from([0.0, 200.0, 350.0, -120.0]))
     nav = Navigation(grid_cells=cells, cell_size=cell_size, n_directions=draw(st.integers(2, 72)),
                      search_distance=search, obstacle_distance=obstacle,
-                     hill_threshold=draw(st.sampled_from([0.02, 0.0, 0.0375])))
+                     hill_threshold=draw(st.sampled_from([0.02, 0.0, 0.0375])),
+                     ray_min_free=draw(st.sampled_from([0, 0, 1, 2, 3, 5, 40])))
     seed = draw(st.integers(0, 2**32 - 1))
     rng = np.random.default_rng(seed)
     values = rng.integers(0, draw(st.sampled_from([1, 5, 50])), size=(cells, cells), dtype=np.int32)
@@ -129,7 +133,7 @@ def test_choose_heading_and_ray_scores_match(lib: ctypes.CDLL, data: st.DataObje
     assert lib.hc_nav_highest(c.p, c.g) == nav.grid.highest()
     heading = data.draw(headings)
     assert lib.hc_nav_ray_score(c.p, c.g, x, y, heading, nav.reach, nav.grid.highest()) == \
-        ray_score(nav.grid, x, y, heading, nav.reach, nav.grid.highest())
+        ray_score(nav.grid, x, y, heading, nav.reach, nav.grid.highest(), nav.ray_min_free)
     assert lib.hc_nav_read(c.p, c.g, x, y) == nav.grid.read(x, y)
     assert lib.hc_nav_index(c.p, x) == nav.grid.index(x)
 
@@ -191,6 +195,10 @@ def test_setup_rejects_what_the_python_rejects(lib: ctypes.CDLL) -> None:
     assert nav.cells == 0  # a failed setup leaves an empty grid: reads are obstacles, no writes
     assert lib.hc_nav_setup(ctypes.byref(nav), 161, 350.0, 18, 5000.0, 200.0, 0.02) == 0
     assert (nav.cells, nav.reach, nav.max_track_steps, nav.offset) == (161, 14, 644, 80.5)
+    assert nav.ray_min_free == 0  # the thesis's ray score unless a chart declares RAY_MIN_FREE
+    assert lib.hc_nav_set_ray_min_free(ctypes.byref(nav), -1) == 3
+    assert lib.hc_nav_set_ray_min_free(ctypes.byref(nav), 1000001) == 3
+    assert lib.hc_nav_set_ray_min_free(ctypes.byref(nav), 3) == 0 and nav.ray_min_free == 3
 
 
 def test_wall_east_visits_north_turns_south_west(lib: ctypes.CDLL) -> None:
@@ -204,3 +212,35 @@ def test_wall_east_visits_north_turns_south_west(lib: ctypes.CDLL) -> None:
     assert lib.hc_nav_choose_heading(c.p, c.g, 0.0, 0.0, 0.0) == 180.0
     assert lib.hc_nav_ray_score(c.p, c.g, 0.0, 0.0, 0.0, 4, 3) == 9
     assert lib.hc_nav_ray_score(c.p, c.g, 0.0, 0.0, 90.0, 4, 3) == 12
+
+
+def test_ray_min_free_reaches_the_room_the_obstacle_penalty_fences_off(lib: ctypes.CDLL) -> None:
+    """Hand-worked, reach 6, highest 20: east runs 2 unvisited cells into an obstacle mark (thesis:
+    0 + 20 * 4 = 80), north along a corridor visited 5 times per cell (30). Figure 3.5 takes the corridor;
+    with RAY_MIN_FREE 2 east scores its free cells' mean, 0, and wins; with RAY_MIN_FREE 3 east is too
+    short and ranks after every free ray (2 * 20 * 6 + 4 = 244)."""
+    for min_free, east, north, chosen in ((0, 80, 30, 90.0), (2, 0, 30, 0.0), (3, 244, 30, 90.0)):
+        nav = Navigation(grid_cells=21, cell_size=350.0, n_directions=4, search_distance=2100.0,
+                         ray_min_free=min_free)
+        g = nav.grid.values
+        g[:, :] = 20  # every other ray crosses well-visited ground
+        g[11:13, 10] = 0
+        g[13, 10] = -1
+        g[10, 11:17] = 5
+        c = CNav(lib, nav, search_distance=2100.0, obstacle_distance=200.0)
+        assert ray_score(nav.grid, 0.0, 0.0, 0.0, 6, 20, min_free) == east
+        assert lib.hc_nav_ray_score(c.p, c.g, 0.0, 0.0, 0.0, 6, 20) == east
+        assert lib.hc_nav_ray_score(c.p, c.g, 0.0, 0.0, 90.0, 6, 20) == north
+        assert nav.choose_heading(0.0, 0.0, 180.0) == chosen
+        assert lib.hc_nav_choose_heading(c.p, c.g, 0.0, 0.0, 180.0) == chosen
+
+
+def test_ray_min_free_mean_does_not_overflow(lib: ctypes.CDLL) -> None:
+    """sum * reach leaves int64 here (4 500 saturated cells * 2^31 * 10^6 > 9.2e18, a 4 501-cell grid):
+    the C splits the division, the Python's ints are exact, and both give the same score."""
+    nav = Navigation(grid_cells=4501, cell_size=350.0, ray_min_free=3)
+    nav.grid.values[1:, 2250] = 2147483647  # from the west edge's cell (x = -2250) east: 4 500 cells
+    c = CNav(lib, nav, search_distance=5000.0, obstacle_distance=200.0)
+    expected = ray_score(nav.grid, -2250.0, 0.0, 0.0, 1000000, 2147483647, 3)
+    assert 4500 * 2147483647 * 1000000 > 2**63 and expected == 2147483647 * 1000000
+    assert lib.hc_nav_ray_score(c.p, c.g, -2250.0, 0.0, 0.0, 1000000, 2147483647) == expected

@@ -35,6 +35,7 @@ static void nav_empty(hc_nav_t *nav)
     nav->offset = 0.0;
     nav->obstacle_cells = 0.0;
     nav->hill_threshold = 0.0;
+    nav->ray_min_free = 0;
 }
 
 int32_t hc_nav_setup(hc_nav_t *nav, int32_t grid_cells, double cell_size, int32_t n_directions,
@@ -65,6 +66,15 @@ int32_t hc_nav_setup(hc_nav_t *nav, int32_t grid_cells, double cell_size, int32_
     nav->offset = (double)grid_cells * 0.5;
     nav->obstacle_cells = obstacle_distance / cell_size;
     nav->hill_threshold = hill_threshold;
+    return HC_NAV_OK;
+}
+
+int32_t hc_nav_set_ray_min_free(hc_nav_t *nav, int32_t min_free)
+{
+    if (nav == NULL || min_free < 0 || min_free > HC_NAV_MAX_REACH) {
+        return HC_NAV_BAD_REACH;
+    }
+    nav->ray_min_free = min_free;
     return HC_NAV_OK;
 }
 
@@ -296,6 +306,14 @@ int64_t hc_nav_ray_score(const hc_nav_t *nav, const int32_t *grid, double x, dou
             total += v;
             summed += 1;
         }
+    }
+    if (nav->ray_min_free > 0) {
+        if (summed < nav->ray_min_free) {
+            return 2 * (int64_t)highest * (int64_t)reach + (int64_t)(reach - summed);
+        }
+        /* Python: (total * reach) // summed, exact; here split as q * reach + (r * reach) / summed
+         * (total = q * summed + r, q <= highest) so no product leaves int64 */
+        return (total / summed) * (int64_t)reach + ((total % summed) * (int64_t)reach) / summed;
     }
     if (summed < reach) {
         total += (int64_t)highest * (int64_t)(reach - summed);

@@ -53,12 +53,19 @@ typedef struct hc_nav {
     double offset;           /* cells * 0.5: the start is the centre of the grid */
     double obstacle_cells;   /* OBSTACLE_DISTANCE / CELL_SIZE */
     double hill_threshold;   /* HILL_THRESHOLD, g^2 */
+    int32_t ray_min_free;    /* RAY_MIN_FREE: 0 = Figure 3.5's ray score (hc_nav_set_ray_min_free) */
 } hc_nav_t;
 
 /* Bind the parameters (Navigation.__init__); returns HC_NAV_OK or a status code above, and on error
  * leaves *nav describing an empty 0-cell grid (every read is an obstacle, nothing is written). */
 HC_API int32_t HC_CALL hc_nav_setup(hc_nav_t *nav, int32_t grid_cells, double cell_size, int32_t n_directions,
                                     double search_distance, double obstacle_distance, double hill_threshold);
+
+/* Bind RAY_MIN_FREE (runtime.heading.ray_score's min_free; hc_nav_setup leaves it 0, the thesis's
+ * score): with min_free > 0 a ray that runs at least min_free cells before an obstacle is scored by the
+ * mean visits of those cells scaled to the reach, a shorter one ranks after all such rays. Returns
+ * HC_NAV_OK, or HC_NAV_BAD_REACH (and leaves it unchanged) outside [0, HC_NAV_MAX_REACH]. */
+HC_API int32_t HC_CALL hc_nav_set_ray_min_free(hc_nav_t *nav, int32_t min_free);
 /* Zero the grid (a new mission). */
 HC_API void HC_CALL hc_nav_reset(const hc_nav_t *nav, int32_t *grid);
 

@@ -26,10 +26,10 @@ __all__ = ["check_model"]
 
 def _bound_parameters() -> tuple[str, ...]:
     try:
-        from runtime.navigation import BOUND_PARAMETERS
+        from runtime.navigation import BOUND_PARAMETERS, OPTIONAL_PARAMETERS
     except ImportError:
         return ()
-    return tuple(BOUND_PARAMETERS)
+    return (*BOUND_PARAMETERS, *OPTIONAL_PARAMETERS)
 
 
 def check_model(model: ChartModel, *, navigation: Mapping[str, object] | None = None) -> list[Finding]:

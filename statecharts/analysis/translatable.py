@@ -33,6 +33,7 @@ from statecharts.semantics import lca
 MAX_ACTIVE_LEAVES = 4
 #: ranges the C grid accepts for the navigation parameters (generator/c/navigation.h).
 GRID_CELLS_MAX = 16384
+RAY_MIN_FREE_MAX = 1_000_000
 
 
 def _bound_parameters() -> tuple[str, ...]:
@@ -120,6 +121,14 @@ def _navigation_findings(model: ChartModel, bound: Iterable[str]) -> list[Findin
                 f"navigation parameters out of range (GRID_CELLS {int(cells)} in [1, {GRID_CELLS_MAX}], "
                 f"CELL_SIZE {size:g} > 0, N_DIRECTIONS {int(directions)} >= 2)",
             )
+        )
+    decl = model.declarations.get("RAY_MIN_FREE")  # optional (runtime.navigation.OPTIONAL_PARAMETERS)
+    if decl is not None and (decl.kind != "parameter" or decl.type != "int"
+                             or not 0 <= int(decl.value) <= RAY_MIN_FREE_MAX):
+        findings.append(
+            Finding("c", "error", "preamble", model.source, decl.line,
+                    f"RAY_MIN_FREE must be an int parameter in [0, {RAY_MIN_FREE_MAX}] (it sets up the C "
+                    f"grid's ray score), found {decl.type} {decl.value!r}")
         )
     return findings
 

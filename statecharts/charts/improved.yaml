@@ -44,6 +44,7 @@ statechart:
     STOP_TICKS: int = 0  # ticks at rest between Turn Down and Drive Down (0: drive at once; sixth round's option: 10) [0, 1000]
     TURN_COARSE: float = 20.0  # deg left of Turn Down / Up Avoid Turn at which the turn slows to CLIMB_TURN_SPEED [0.0, 180.0] (sixth round)
     N_DIRECTIONS: int = 18  # directions k*360/N to choose from [2, 360] (thesis 3.2.2, 4.1)
+    RAY_MIN_FREE: int = 0  # cells a ray must run before an obstacle to be scored by the mean visits of its free cells, shorter rays last (0: thesis Figure 3.5, an obstacle costs the highest count per missing cell) [0, 1000] (eighth round)
     CELL_SIZE: int = 350  # mm, grid cell edge [10, 5000] (thesis 3.2.1, 4.2)
     SEARCH_DISTANCE: int = 5300  # mm, reach of one ray [0, 100000] (thesis 3.2.2; 5000 before the fourth round's tune)
     GRID_CELLS: int = 161  # cells per side [3, 2001] (thesis 3.2.1)
