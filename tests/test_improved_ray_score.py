@@ -1,0 +1,89 @@
+"""The improved chart's eighth-round option RAY_MIN_FREE (docs/navigation.md), closed loop.
+
+Figure 3.5 prices a ray that meets an obstacle mark at the grid's highest count per missing cell. Late in a
+long search that count is 20 and more, so every ray into a room interior fenced by a few marks costs more
+than one along the robot's own corridors: on design world ``mixed`` 2134 (seed 0, thesis faults, 5 cm /
+10 deg jitter) the robot comes near the hill once, at 28 s, and times out. With RAY_MIN_FREE 3 a ray that
+runs 3 cells free is scored by the mean visits of its cells and the robot goes in. Held-out worlds are not
+used here.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from generator.equivalence import Lockstep
+from hillclimb.experiments.spec import load_spec
+from hillclimb.experiments.tasks import MissionTask, run_missions_of
+from runtime.sismic_controller import SismicController
+from sim.config import SimConfig
+from sim.controllers import create_controller
+from sim.mission import MissionResult, run_missions, start_jitter
+from sim.world.generate import generate_world
+from tests.chart_bench import CHARTS
+
+CHART = CHARTS / "improved.yaml"
+WORLD = 2134
+
+
+def mission(setting: str, max_time: float = 3600.0) -> MissionResult:
+    """Seed 0 of design world 2134 as the sweep ``improved-ablation-round8`` runs it under ``setting``."""
+    spec = load_spec("improved-ablation-round8")
+    world = next(w for w in spec.worlds if w.seed == WORLD)
+    task = MissionTask.of(spec, next(s for s in spec.settings if s.key == setting), world, (0,))
+    (result,) = run_missions_of(dataclasses.replace(task, max_time=max_time), record=True)
+    return result
+
+
+def hill_distance(result: MissionResult) -> np.ndarray:
+    """Per tick, the distance (m) from the robot's centre to the hill board's outline seen from above."""
+    assert result.trace is not None
+    hill = generate_world(seed=WORLD, family="mixed").hill()
+    assert hill is not None
+    u_axis = np.asarray(hill.e_u[:2]) / np.linalg.norm(hill.e_u[:2])
+    v_axis = np.asarray(hill.e_v[:2]) / np.linalg.norm(hill.e_v[:2])
+    rel = result.trace.pose[:, :2] - np.asarray(hill.origin[:2])
+    u, v = rel @ u_axis, rel @ v_axis
+    length = hill.length * math.cos(hill.tilt)
+    du = np.maximum(np.maximum(-u, u - length), 0.0)
+    return np.hypot(du, np.maximum(np.maximum(-v, v - hill.width), 0.0))
+
+
+def test_the_thesis_score_never_sends_the_robot_back_to_the_hill() -> None:
+    result = mission("")
+    assert result.outcome == "timeout" and result.search_time is None
+    assert result.trace is not None
+    near = result.trace.time[hill_distance(result) < 0.3]
+    assert near.size and near.max() < 60.0  # one pass in the first minute, then an hour elsewhere
+
+
+def test_scoring_free_rays_by_their_mean_reaches_it() -> None:
+    result = mission("RAY_MIN_FREE=3")
+    assert result.outcome == "success"
+    assert result.search_time is not None and result.search_time > 60.0
+
+
+def test_sismic_and_c_agree_with_ray_min_free() -> None:
+    """Lockstep (generator.equivalence) on design world 2134 with RAY_MIN_FREE 3 for 1 200 s: past the first
+    grid choice the mean score decides differently from Figure 3.5 (at 1 099.9 s; the two C runs are
+    compared first, so the lockstep is known to cover the new branch)."""
+    until = 1200.0
+    thesis, option = mission("", until), mission("RAY_MIN_FREE=3", until)
+    assert thesis.trace is not None and option.trace is not None
+    n = min(len(thesis.trace.time), len(option.trace.time))
+    differ = np.flatnonzero(np.any(thesis.trace.pose[:n] != option.trace.pose[:n], axis=1))
+    assert differ.size and thesis.trace.time[differ[0]] < until - 50.0
+    world = generate_world(seed=WORLD, family="mixed")
+    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
+    config = SimConfig()
+    params = {"RAY_MIN_FREE": "3"}
+    reference = SismicController(1, chart=CHART, params=params, period_s=config.dt)
+    other = create_controller("c", n=1, chart=CHART, params=params, seed=0)
+    lockstep = Lockstep(reference, other, period_s=config.dt)
+    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis", max_time=until,
+                 start_poses=[pose])
+    assert lockstep.divergence is None, lockstep.divergence
+    assert int(lockstep.compared[0]) >= int(until / config.dt) - 1
