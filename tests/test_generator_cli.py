@@ -84,3 +84,43 @@ def test_missing_compiler_is_a_build_error_naming_the_package(tmp_path: Path, ca
     monkeypatch.setenv("PATH", str(tmp_path / "empty"))
     with pytest.raises(BuildError, match="apt-get install gcc-mingw-w64"):
         build(folder, target="windows")
+
+
+def _improved_copy(tmp_path: Path, ray_line: str | None) -> Path:
+    """The improved chart (and the charts it includes) in ``tmp_path``, its RAY_MIN_FREE line replaced by
+    ``ray_line`` (None: removed)."""
+    charts = REPO / "statecharts" / "charts"
+    for f in charts.glob("*.yaml"):
+        (tmp_path / f.name).write_text(f.read_text())
+    chart = tmp_path / "improved.yaml"
+    lines = chart.read_text().splitlines(keepends=True)
+    (i,) = [k for k, line in enumerate(lines) if line.lstrip().startswith("RAY_MIN_FREE:")]
+    lines[i:i + 1] = [] if ray_line is None else [f"    {ray_line}\n"]
+    chart.write_text("".join(lines))
+    return chart
+
+
+def test_ray_min_free_is_set_up_only_when_declared(tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """A chart that declares RAY_MIN_FREE gets hc_nav_set_ray_min_free in hc_init; one that does not keeps
+    the thesis's ray score (no call) and still generates."""
+    (tmp_path / "a").mkdir()
+    declared = _improved_copy(tmp_path / "a", "RAY_MIN_FREE: int = 3  # cells [0, 1000]")
+    assert run(["generate", str(declared), "-o", str(tmp_path / "out-a")], capsys)[0] == 0
+    source = "\n".join(p.read_text() for p in (tmp_path / "out-a").rglob("*.c"))
+    assert "hc_nav_set_ray_min_free(&c->nav, (int32_t)" in source
+    (tmp_path / "b").mkdir()
+    absent = _improved_copy(tmp_path / "b", None)
+    assert run(["generate", str(absent), "-o", str(tmp_path / "out-b")], capsys)[0] == 0
+    source = "\n".join(p.read_text() for p in (tmp_path / "out-b").rglob("*.c"))
+    assert "hc_nav_set_ray_min_free(&c->nav" not in source
+
+
+@pytest.mark.parametrize("line", ["RAY_MIN_FREE: float = 3.0  # cells", "RAY_MIN_FREE: bool = True",
+                                  "RAY_MIN_FREE: int = -2  # cells"])
+def test_a_bad_ray_min_free_is_one_clear_error(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                               line: str) -> None:
+    chart = _improved_copy(tmp_path, line)
+    code, _out, err = run(["generate", str(chart), "-o", str(tmp_path / "out")], capsys)
+    assert code != 0 and "RAY_MIN_FREE" in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists() or not list((tmp_path / "out").rglob("*.c"))
