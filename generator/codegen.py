@@ -451,13 +451,9 @@ def _navigation(model: ChartModel, macros: Mapping[str, str]) -> dict[str, Any] 
         )
     casts = ("int32_t", "double", "int32_t", "double", "double", "double")  # hc_nav_setup's parameter types
     setup = ", ".join(f"({t}){macros[n]}" for t, n in zip(casts, NAVIGATION_PARAMETERS, strict=True))
-    # optional RAY_MIN_FREE (runtime.navigation.OPTIONAL_PARAMETERS): absent, the thesis's ray score
-    ray = model.declarations.get("RAY_MIN_FREE")
-    if ray is not None and (ray.kind != "parameter" or ray.type != "int"
-                            or not 0 <= int(ray.value) <= 1_000_000):
-        raise GenerationError("RAY_MIN_FREE must be an int parameter in [0, 1000000]", file=model.source,
-                              field="RAY_MIN_FREE")
-    ray_min_free = f"(int32_t){macros['RAY_MIN_FREE']}" if ray is not None else None
+    # optional RAY_MIN_FREE (runtime.navigation.OPTIONAL_PARAMETERS; its type and range are checked by
+    # translation_findings before generation): absent, the thesis's ray score
+    ray_min_free = f"(int32_t){macros['RAY_MIN_FREE']}" if "RAY_MIN_FREE" in model.declarations else None
     return dict(cells=cells, calls=calls, setup=setup, ray_min_free=ray_min_free)
 
 

@@ -89,8 +89,8 @@ BOUND_PARAMETERS: dict[str, type] = {
     "GRID_CELLS": int, "CELL_SIZE": float, "N_DIRECTIONS": int, "SEARCH_DISTANCE": float,
     "OBSTACLE_DISTANCE": float, "HILL_THRESHOLD": float,
 }
-#: bound parameters a chart may leave out, with their type and the value then used (the thesis's rule).
-OPTIONAL_PARAMETERS: dict[str, tuple[type, int]] = {"RAY_MIN_FREE": (int, 0)}
+#: bound parameters a chart may leave out (absent: Navigation's default, the thesis's rule).
+OPTIONAL_PARAMETERS = ("RAY_MIN_FREE",)
 
 
 #: parameters each navigation function reads (the pure angle helpers read none).
@@ -154,14 +154,12 @@ class Navigation:
                 raise ChartError(f"navigation needs parameter {name} ({kind.__name__}) declared in the "
                                  "preamble", file=source, field=name)
             got[name] = kind(value)
-        for name, (kind, _default) in OPTIONAL_PARAMETERS.items():
-            value = values.get(name)
-            if value is None:
-                continue
-            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= RAY_MIN_FREE_MAX:
-                raise ChartError(f"parameter {name} must be an int in [0, {RAY_MIN_FREE_MAX}], got {value!r}",
-                                 file=source, field=name)
-            got[name] = kind(value)
+        ray = values.get("RAY_MIN_FREE")
+        if ray is not None:
+            if isinstance(ray, bool) or not isinstance(ray, int) or not 0 <= ray <= RAY_MIN_FREE_MAX:
+                raise ChartError(f"parameter RAY_MIN_FREE must be an int in [0, {RAY_MIN_FREE_MAX}], "
+                                 f"got {ray!r}", file=source, field="RAY_MIN_FREE")
+            got["RAY_MIN_FREE"] = ray
         keys = {"GRID_CELLS": "grid_cells", "CELL_SIZE": "cell_size", "N_DIRECTIONS": "n_directions",
                 "SEARCH_DISTANCE": "search_distance", "OBSTACLE_DISTANCE": "obstacle_distance",
                 "HILL_THRESHOLD": "hill_threshold", "RAY_MIN_FREE": "ray_min_free"}

@@ -18,7 +18,6 @@ Run (the sweeps first; each is deterministic, so the picture is too)::
 from __future__ import annotations
 
 import argparse
-import sqlite3
 import statistics
 import sys
 from collections.abc import Iterable
@@ -34,6 +33,7 @@ sys.path.insert(0, str(REPO))
 
 from hillclimb.experiments.spec import load_spec  # noqa: E402
 from hillclimb.experiments.statistics import median_interval, wilson_interval  # noqa: E402
+from hillclimb.experiments.store import ResultStore  # noqa: E402
 from hillclimb.experiments.tasks import MissionTask, load_task_world, run_missions_of  # noqa: E402
 from sim.world.picture import world_figure  # noqa: E402
 
@@ -44,30 +44,29 @@ DESIGN_BLOCKS = (("tune training\n3000-3399", 3000, 3400), ("tune validation\n34
                  ("design, untouched\n2000-2599", 2000, 2600))
 
 
-def _seed(world: str) -> int:
-    """Seed of a ``generated:SEED{params}`` row label."""
-    return int(world.split(":", 1)[1].split("{", 1)[0])
+Row = tuple[str, str, int, str, float]
 
 
-def _rows(db: Path, spec_name: str | None = None) -> list[tuple[str, str, str, str, float]]:
-    """``(spec_name, setting_key, world, outcome, mission_time)`` rows of a results database."""
-    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:
-        query = "SELECT spec_name, setting_key, world, outcome, mission_time FROM runs"
-        rows = con.execute(query + (" WHERE spec_name = ?" if spec_name else ""),
-                           (spec_name,) if spec_name else ()).fetchall()
-    return [(s, k, w, o, float(m)) for s, k, w, o, m in rows]
+def _rows(db: Path, spec_name: str | None = None) -> list[Row]:
+    """``(spec name, setting key, world seed, outcome, mission time)`` of the stored runs (of one spec);
+    the seed from the world references of the runs' own spec."""
+    with ResultStore(db, readonly=True) as store:
+        runs = [r for r in store.runs() if spec_name is None or r["spec_name"] == spec_name]
+    seeds = {name: {w.label: int(w.seed or 0) for w in load_spec(name).worlds}  # generated worlds only
+             for name in {r["spec_name"] for r in runs}}
+    return [(r["spec_name"], r["setting_key"], seeds[r["spec_name"]][r["world"]], r["outcome"],
+             float(r["mission_time"])) for r in runs]
 
 
-Summary = tuple[float, tuple[float, float], float, tuple[float, float], int]
+Summary = tuple[float, tuple[float, float], float, tuple[float, float]]
 
 
 def _summary(rows: Iterable[tuple[str, float]]) -> Summary:
-    """Success share and its Wilson interval, median success time and its bootstrap interval, n."""
+    """Success share and its Wilson interval, median success time and its bootstrap interval."""
     rows = list(rows)
     times = [m for o, m in rows if o == "success"]
     share = len(times) / len(rows)
-    return (share, wilson_interval(len(times), len(rows)), statistics.median(times), median_interval(times),
-            len(rows))
+    return share, wilson_interval(len(times), len(rows)), statistics.median(times), median_interval(times)
 
 
 def ray_score_pair(out_dir: Path) -> None:
@@ -95,6 +94,7 @@ def main() -> int:
                     help="results of holdout37-* / holdout39-* (improved, follow-tune)")
     ap.add_argument("-o", "--out-dir", type=Path, default=REPO / "docs" / "images")
     args = ap.parse_args()
+    args.out_dir.mkdir(parents=True, exist_ok=True)
     spec = load_spec(SPEC)
     rows = _rows(args.ablation, SPEC)
     if not rows:
@@ -103,7 +103,7 @@ def main() -> int:
     fig, (left, right) = plt.subplots(1, 2, figsize=(13.5, 5.6), gridspec_kw={"width_ratios": [1.25, 1]})
 
     for setting in spec.settings:
-        share, (lo, hi), med, (mlo, mhi), _ = _summary((o, m) for _, k, _, o, m in rows if k == setting.key)
+        share, (lo, hi), med, (mlo, mhi) = _summary((o, m) for _, k, _, o, m in rows if k == setting.key)
         label = setting.key.replace(",", ", ") or "defaults"
         colour = "black" if not setting.key else ("tab:red" if setting.key == TUNED else "tab:blue")
         left.errorbar(med, 100 * share, xerr=[[med - mlo], [mhi - med]],
@@ -120,12 +120,12 @@ def main() -> int:
 
     blocks: list[tuple[str, list[tuple[str, str, float]]]] = []
     for label, lo_seed, hi_seed in DESIGN_BLOCKS:
-        blocks.append((label, [(k, o, m) for _, k, w, o, m in rows if lo_seed <= _seed(w) < hi_seed]))
+        blocks.append((label, [(k, o, m) for _, k, seed, o, m in rows if lo_seed <= seed < hi_seed]))
     for db in args.holdouts:
         held = _rows(db)
         names = sorted({s.split("-", 1)[0] for s, *_ in held})
         for name in names:
-            seeds = sorted({_seed(w) for s, _, w, *_ in held if s.startswith(name)})
+            seeds = sorted({seed for s, _, seed, *_ in held if s.startswith(name)})
             # the pinned defaults run as holdout*-improved, the tuned follower as holdout*-follow-tune
             mapped = [("" if s.endswith("-improved") else TUNED, o, m) for s, _, _, o, m in held
                       if s.startswith(name) and (s.endswith("-improved") or s.endswith("-follow-tune"))]
@@ -133,7 +133,7 @@ def main() -> int:
     for i, (_label, block) in enumerate(blocks):
         for key, dx, colour, name in (("", -0.12, "black", "defaults"),
                                       (TUNED, 0.12, "tab:red", "tuned follower")):
-            share, _, med, (mlo, mhi), _n = _summary((o, m) for k, o, m in block if k == key)
+            share, _, med, (mlo, mhi) = _summary((o, m) for k, o, m in block if k == key)
             right.errorbar(i + dx, med, yerr=[[med - mlo], [mhi - med]], fmt="o", color=colour, capsize=3,
                            label=name if i == 0 else None)
             right.annotate(f"{100 * share:.1f} %", (i + dx, mhi), fontsize=7, ha="center", xytext=(0, 3),
