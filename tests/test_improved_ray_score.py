@@ -14,6 +14,8 @@ import dataclasses
 import math
 
 import numpy as np
+import shapely
+from shapely.geometry import Polygon
 
 from generator.equivalence import Lockstep
 from hillclimb.experiments.spec import load_spec
@@ -43,13 +45,8 @@ def hill_distance(result: MissionResult) -> np.ndarray:
     assert result.trace is not None
     hill = generate_world(seed=WORLD, family="mixed").hill()
     assert hill is not None
-    u_axis = np.asarray(hill.e_u[:2]) / np.linalg.norm(hill.e_u[:2])
-    v_axis = np.asarray(hill.e_v[:2]) / np.linalg.norm(hill.e_v[:2])
-    rel = result.trace.pose[:, :2] - np.asarray(hill.origin[:2])
-    u, v = rel @ u_axis, rel @ v_axis
-    length = hill.length * math.cos(hill.tilt)
-    du = np.maximum(np.maximum(-u, u - length), 0.0)
-    return np.hypot(du, np.maximum(np.maximum(-v, v - hill.width), 0.0))
+    outline = Polygon(hill.corners()[:, :2])
+    return np.asarray(shapely.distance(outline, shapely.points(result.trace.pose[:, :2])))
 
 
 def test_the_thesis_score_never_sends_the_robot_back_to_the_hill() -> None:
