@@ -20,7 +20,7 @@ from hillclimb.experiments.spec import load_spec  # noqa: E402
 from hillclimb.experiments.tasks import MissionTask, load_task_world, run_missions_of  # noqa: E402
 from sim.world.picture import world_figure  # noqa: E402
 
-SPEC, WORLD, SEED = "improved-ablation-round7", 'generated:2025{"family": "mixed"}', 0
+SPEC, WORLD, SEED = "improved-ablation-round7", 2025, 0
 RUNS = (  # picture, the spec's setting key, last second shown, title
     ("sixth", "DECOY_DOWN=false", 281.0,
      "sixth round's chart (DECOY_DOWN=false): blind back-up up the board, fell at 280.9 s"),
@@ -31,11 +31,10 @@ RUNS = (  # picture, the spec's setting key, last second shown, title
 def main() -> int:
     out_dir = Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "docs" / "images"
     spec = load_spec(SPEC)
-    settings = {s.key: s for s in spec.settings}
-    world_ref = next(w for w in spec.worlds if w.label == WORLD)
-    world = load_task_world(world_ref)
     for key, setting, until, label in RUNS:
-        (result,) = run_missions_of(MissionTask.of(spec, settings[setting], world_ref, (SEED,)), record=True)
+        task = MissionTask.find(spec, WORLD, setting, (SEED,))
+        world = load_task_world(task.world)
+        (result,) = run_missions_of(task, record=True)
         assert result.trace is not None
         shown = (result.trace.time >= 240.0) & (result.trace.time <= until)
         fig = world_figure(world, trajectory=np.asarray(result.trace.pose[shown, :2]),

@@ -72,11 +72,10 @@ def _summary(rows: Iterable[tuple[str, float]]) -> Summary:
 def ray_score_pair(out_dir: Path) -> None:
     """Design world 2134: an hour without the hill under Figure 3.5's score, found with RAY_MIN_FREE 3."""
     spec = load_spec("improved-ablation-round8")
-    world_ref = next(w for w in spec.worlds if w.seed == 2134)
-    world = load_task_world(world_ref)
     for key, name in (("", "Figure 3.5's ray score (RAY_MIN_FREE 0)"), ("RAY_MIN_FREE=3", "RAY_MIN_FREE 3")):
-        setting = next(s for s in spec.settings if s.key == key)
-        (result,) = run_missions_of(MissionTask.of(spec, setting, world_ref, (0,)), record=True)
+        task = MissionTask.find(spec, 2134, key)
+        world = load_task_world(task.world)
+        (result,) = run_missions_of(task, record=True)
         assert result.trace is not None
         found = "" if result.search_time is None else f", hill found at {result.search_time:.0f} s"
         title = f"design 2134, {name}: {result.outcome} at {result.mission_time:.0f} s{found}"

@@ -35,9 +35,7 @@ WORLDS = (2025, 2030)
 def mission(world_seed: int, setting: str = "", max_time: float = 900.0) -> MissionResult:
     """Seed 0 of design world ``world_seed`` under ``setting`` (a setting key of the spec), run as the sweep
     ``improved-ablation-round7`` runs it (thesis faults, 5 cm / 10 deg jitter, C), up to ``max_time`` s."""
-    spec = load_spec("improved-ablation-round7")
-    world = next(w for w in spec.worlds if w.seed == world_seed)
-    task = MissionTask.of(spec, next(s for s in spec.settings if s.key == setting), world, (0,))
+    task = MissionTask.find(load_spec("improved-ablation-round7"), world_seed, setting)
     (result,) = run_missions_of(dataclasses.replace(task, max_time=max_time), record=True)
     return result
 

@@ -33,9 +33,7 @@ WORLD = 2134
 
 def mission(setting: str, max_time: float = 3600.0) -> MissionResult:
     """Seed 0 of design world 2134 as the sweep ``improved-ablation-round8`` runs it under ``setting``."""
-    spec = load_spec("improved-ablation-round8")
-    world = next(w for w in spec.worlds if w.seed == WORLD)
-    task = MissionTask.of(spec, next(s for s in spec.settings if s.key == setting), world, (0,))
+    task = MissionTask.find(load_spec("improved-ablation-round8"), WORLD, setting)
     (result,) = run_missions_of(dataclasses.replace(task, max_time=max_time), record=True)
     return result
 

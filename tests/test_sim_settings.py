@@ -119,3 +119,15 @@ def test_cli_run_rejects_a_bad_setting_with_one_line() -> None:
     out = subprocess.run([sys.executable, "-c", entry, *args], capture_output=True, text=True)
     assert out.returncode == 2 and "Traceback" not in out.stderr
     assert out.stderr.strip().splitlines()[-1] == "error: wheel_accel: expected a number, got 'fast'"
+
+
+def test_a_stored_mission_is_found_by_world_seed_and_setting_key() -> None:
+    """MissionTask.find: the task the sweep ran for one (world, setting) row, or one clear error."""
+    spec = load_spec("improved-ablation-round8")
+    task = MissionTask.find(spec, 2134, "RAY_MIN_FREE=3")
+    assert (task.world.seed, task.setting.key, task.seeds) == (2134, "RAY_MIN_FREE=3", (0,))
+    assert task.spec_hash == spec.hash and MissionTask.find(spec, 2134).setting.key == ""
+    with pytest.raises(ExperimentError, match="no generated world with seed 1"):
+        MissionTask.find(spec, 1)
+    with pytest.raises(ExperimentError, match="no setting 'RAY_MIN_FREE=4'"):
+        MissionTask.find(spec, 2134, "RAY_MIN_FREE=4")

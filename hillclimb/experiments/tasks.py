@@ -18,6 +18,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from hillclimb.errors import ExperimentError
 from hillclimb.experiments.spec import ExperimentSpec, Setting, WorldRef, split_setting
 
 
@@ -59,6 +60,19 @@ class MissionTask:
             spec.max_time,
             spec.sim,
         )
+
+    @classmethod
+    def find(cls, spec: ExperimentSpec, world_seed: int, setting_key: str = "",
+             seeds: tuple[int, ...] = (0,)) -> MissionTask:
+        """The task of the spec's generated world ``world_seed`` under the setting whose key is
+        ``setting_key`` (a stored row's ``setting_key``; ``""``: the chart's defaults), to re-run stored
+        missions (with a trace) exactly as the sweep ran them."""
+        world = next((w for w in spec.worlds if w.seed == world_seed), None)
+        setting = next((s for s in spec.settings if s.key == setting_key), None)
+        if world is None or setting is None:
+            raise ExperimentError(f"spec {spec.name} has no generated world with seed {world_seed}"
+                                  if world is None else f"spec {spec.name} has no setting {setting_key!r}")
+        return cls.of(spec, setting, world, seeds)
 
 
 @lru_cache(maxsize=64)
