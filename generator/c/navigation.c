@@ -121,14 +121,23 @@ int32_t hc_nav_read(const hc_nav_t *nav, const int32_t *grid, double x, double y
 
 int32_t hc_nav_highest(const hc_nav_t *nav, const int32_t *grid)
 {
-    int32_t best = 0;
-    int32_t i;
-    for (i = 0; i < nav->cells * nav->cells; ++i) {
-        if (grid[i] > best) {
-            best = grid[i];
-        }
+    /* four running maxima (the same maximum in any order): one chain of compares through every cell
+     * made this scan of the 26 000-cell grid a few percent of a whole simulated mission */
+    int32_t b0 = 0, b1 = 0, b2 = 0, b3 = 0;
+    const int32_t n = nav->cells * nav->cells;
+    int32_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        b0 = grid[i] > b0 ? grid[i] : b0;
+        b1 = grid[i + 1] > b1 ? grid[i + 1] : b1;
+        b2 = grid[i + 2] > b2 ? grid[i + 2] : b2;
+        b3 = grid[i + 3] > b3 ? grid[i + 3] : b3;
     }
-    return best;
+    for (; i < n; ++i) {
+        b0 = grid[i] > b0 ? grid[i] : b0;
+    }
+    b0 = b1 > b0 ? b1 : b0;
+    b2 = b3 > b2 ? b3 : b2;
+    return b2 > b0 ? b2 : b0;
 }
 
 /* NavigationGrid.visit: increment unless an obstacle (never over -1) or saturated at INT32_MAX. */
