@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from generator.c_layout import OUTPUTS_DTYPE
+from generator.c_layout import HC_MAX_ACTIVE, OUTPUTS_DTYPE
 from generator.codegen import DEFAULT_CONTROL_PERIOD, EVENT_QUEUE_SIZE, OUTBOX_SIZE, tick_events
 from hillclimb.errors import BuildError, SimulationError
 from sim.interface import INPUTS_DTYPE, empty_inputs
@@ -270,6 +270,11 @@ class CSide:
             sent.append((self.events[event], tuple(sorted(params))))
         return Snapshot(config, values, tuple(sent))
 
+    def reported_leaves(self) -> tuple[str, ...]:
+        """The active leaves the last ``hc_step`` reported in its outputs (``active``/``nActive``)."""
+        row = self._out[0]
+        return tuple(self.states[int(s)] for s in row["active"][: int(row["nActive"])])
+
     def step(self, step: Step, record: np.ndarray) -> Snapshot:
         if step.wait:
             self.lib.hc_advance_clock(self.ptr, step.wait)
@@ -426,10 +431,20 @@ def run_scenario(
             return Outcome(
                 scenario, "diverged", k, f"step {k}: C reported error {c.error()}, sismic did not raise"
             )
-        where = _difference(expected, got)
+        where = _difference(expected, got) or _leaves_difference(model, expected, c.reported_leaves())
         if where is not None:
             return Outcome(scenario, "diverged", k, f"step {k}: {where}")
     return Outcome(scenario, "agree", len(scenario.steps))
+
+
+def _leaves_difference(model: ChartModel, expected: Snapshot, reported: tuple[str, ...]) -> str | None:
+    """The C step reports the active leaves it keeps apart from the configuration (rebuilt only by a
+    step that changes it): they must be sismic's configuration's leaves, by name, at most HC_MAX_ACTIVE."""
+    active = set(expected.configuration)
+    leaves = sorted(n for n in active if not any(ch in active for ch in model.states[n].children))
+    if tuple(leaves[:HC_MAX_ACTIVE]) != reported:
+        return f"reported active leaves: sismic {leaves} C {list(reported)}"
+    return None
 
 
 def _raised(

@@ -145,6 +145,25 @@ def test_a_divergence_is_reported_with_a_replayable_scenario(tmp_path: Path) -> 
     assert (again.verdict, again.detail) == ("diverged", report.first.detail)
 
 
+@pytest.mark.parametrize("name", ["history", "nested_parallel"])
+def test_a_core_that_keeps_a_stale_configuration_diverges(name: str, tmp_path: Path) -> None:
+    """The C step keeps the active sources and the reported active leaves apart from the configuration,
+    rebuilt by a step that changes it. A core whose step forgets that rebuild must be caught (by the
+    configuration, or by the leaves it reports), and the real core agrees on the same scenarios."""
+    model = load_chart(SISMIC / f"{name}.yaml")
+    generate(model, tmp_path / "c")
+    source = tmp_path / "c" / "hc_statechart.c"
+    text = source.read_text()
+    rebuild = "            hc_update_phase(c);\n            hc_configuration_changed(c);\n"
+    assert text.count(rebuild) == 1
+    source.write_text(text.replace(rebuild, "            hc_update_phase(c);\n"))
+    stale = build(tmp_path / "c")
+    report = run_random(model, stale, n=20, seed=4)
+    assert report.first is not None
+    assert "active configuration" in report.first.detail or "reported active leaves" in report.first.detail
+    assert run_random(model, compile_chart(model), n=20, seed=4).agrees
+
+
 def test_cli_random_json_and_replay(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     chart = str(SISMIC / "stopwatch.yaml")
     code = main(["equivalence", "--chart", chart, "--random", "5", "--seed", "2", "--json"])
