@@ -114,8 +114,8 @@ int main(int argc, char **argv)
         }
     }
     qsort(dt, (size_t)n, sizeof(long long), cmp);
-    printf("%ld %lld %lld %lld %.1f %lld\n", n, dt[n / 2], dt[(n * 999) / 1000], dt[n - 1],
-           (double)(t1 - t0) / (double)(n * rounds), sum);
+    printf("%ld %lld %lld %lld %.1f %lld %lld\n", n, dt[n / 2], dt[(n * 999) / 1000], dt[n - 1],
+           (double)(t1 - t0) / (double)(n * rounds), sum, overhead);
     return 0;
 }
 """
@@ -171,10 +171,14 @@ def c_step_cost(inputs: np.ndarray, *, params: dict[str, str], work: Path) -> tu
     cmd = ["gcc", *WARNINGS, "-O2", f"-I{src}", f"-I{src / 'lab'}", str(harness), *sources, "-lm",
            "-o", str(exe)]
     subprocess.run(cmd, check=True)
-    steps, median, p999, worst, mean, _ = subprocess.run([str(exe), str(data), "5"], check=True,
-                                                         capture_output=True, text=True).stdout.split()
+    steps, median, p999, worst, mean, _, clock = subprocess.run(
+        [str(exe), str(data), "5"], check=True, capture_output=True, text=True).stdout.split()
+    # a step that fires nothing now costs less than the spread of two clock reads: its timed cost minus
+    # the clock's median cost can be <= 0, so the median is then given as a bound, not as "0 ns"
+    shown = (f"{median} ns" if int(median) > 0
+             else f"below the clock's resolution (a clock read pair: {clock} ns)")
     return (f"C step cost over {steps} recorded steps (N_DIRECTIONS=72, fastest of 5 replays per step): "
-            f"median {median} ns, p99.9 {p999} ns, worst {worst} ns; mean {float(mean):.0f} ns in an untimed "
+            f"median {shown}, p99.9 {p999} ns, worst {worst} ns; mean {float(mean):.0f} ns in an untimed "
             f"loop   goal: median <= 1000 ns", float(mean))
 
 
