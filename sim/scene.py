@@ -6,7 +6,10 @@ Surfaces: id 0 is the floor (coordinates: world x, y); id ``1 + r`` is the top f
 ``segments`` (M, :data:`SEG_COLS`) rows ``surface, x0, y0, x1, y1, flags, nx, ny, ex, ey, 1/|e|²,
 xmin, xmax, ymin, ymax`` in that surface's coordinates (``e`` = end − start, then the bounding box).
 Flags: :data:`COLLIDE` (blocks the body), :data:`IR` (seen by the wall sensor), :data:`ONE_SIDED`
-(the wall sensor sees it only along rays running against the normal ``(nx, ny)``). What goes in:
+(the wall sensor sees it only along rays running against the normal ``(nx, ny)``). A solid's edges are
+one-sided with the outward normal: the ray starts outside every solid, so its nearest hit is always an
+edge met from outside, and the others are rejected before the ray test's divisions
+(``tests/test_sim_ray_sides.py``). What goes in:
 
 * floor: solid footprint edges and floor blocks (their top above the ground clearance), the arena
   bounds, and for each ramp its raised side edges and top end (walls where higher than the body's
@@ -243,8 +246,19 @@ def compile_scene(world: World, config: SimConfig) -> Scene:
         if surface == 0:
             floor_polygons.append(tuple(pts))
             floor_solids.append((pts, top))
+        # a solid's edges are one-sided for the wall sensor, normal outward: the ray starts outside every
+        # solid (the body is pushed out of them), so it enters a solid before it can leave one and the
+        # nearest hit is always an edge met from outside; the ray's test rejects the others without its
+        # divisions (~10 % of a ray in NHC1). A degenerate footprint (no area) stays two-sided.
+        area = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, pts[1:] + pts[:1], strict=True))
         for i, p in enumerate(pts):
-            add(surface, p, pts[(i + 1) % len(pts)], COLLIDE | IR)
+            q = pts[(i + 1) % len(pts)]
+            length = math.hypot(q[0] - p[0], q[1] - p[1])
+            if area == 0.0 or length <= 1e-9:
+                add(surface, p, q, COLLIDE | IR)
+                continue
+            out = (q[1] - p[1], p[0] - q[0]) if area > 0.0 else (p[1] - q[1], q[0] - p[0])
+            add(surface, p, q, COLLIDE | IR | ONE_SIDED, (out[0] / length, out[1] / length))
 
     for solid in world.solids:
         if solid.height > config.body_clearance:
