@@ -35,7 +35,7 @@ static bool bit(uint8_t b, unsigned n)
 
 int32_t hc_parse_group6(const uint8_t *frame, int32_t size, irobotSensorGroup6_t *sensors)
 {
-    unsigned sum = 0u;
+    uint8_t sum = 0u; /* the check is modulo 256: 8-bit lanes (a wider sum was half of this parser) */
     int i;
     if (frame == NULL || sensors == NULL) {
         return HC_ERR_ARGUMENT;
@@ -53,9 +53,9 @@ int32_t hc_parse_group6(const uint8_t *frame, int32_t size, irobotSensorGroup6_t
         return HC_ERR_PACKET_ID;
     }
     for (i = 0; i < HC_FRAME_SIZE; ++i) {
-        sum += frame[i];
+        sum = (uint8_t)(sum + frame[i]);
     }
-    if ((sum & 0xFFu) != 0u) {
+    if (sum != 0u) {
         return HC_ERR_CHECKSUM;
     }
     sensors->bumps_wheelDrops.bumpRight = bit(frame[HC_DATA + 0], 0);        /* 7 */
