@@ -249,7 +249,8 @@ def compile_scene(world: World, config: SimConfig) -> Scene:
         # a solid's edges are one-sided for the wall sensor, normal outward: the ray starts outside every
         # solid (the body is pushed out of them), so it enters a solid before it can leave one and the
         # nearest hit is always an edge met from outside; the ray's test rejects the others without its
-        # divisions (~10 % of a ray in NHC1). A degenerate footprint (no area) stays two-sided.
+        # divisions (6–10 % of a ray in NHC1, benchmarks/ray_sides.py). A footprint without area stays
+        # two-sided.
         area = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, pts[1:] + pts[:1], strict=True))
         for i, p in enumerate(pts):
             q = pts[(i + 1) % len(pts)]
