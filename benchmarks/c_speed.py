@@ -146,6 +146,10 @@ class Replay:
 def record_inputs(world_name: str, *, params: dict[str, str],
                   max_time: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float, str]:
     """A sismic mission: inputs (the C harness replays them), wheel speeds, phases, wall time, outcome."""
+    # warm-up: with a cold kernel cache (a first run after a source change) the simulator's kernels
+    # compiled inside the timed mission (measured: sismic 50.9 s for what takes 1.4 s warm)
+    run_missions(load_world(world_name), SismicController(1, params=params), seeds=[1],
+                 config=SimConfig(play_presses=(0.5,)), max_time=1.0, record=True)
     ctl = SismicController(1, params=params)
     start = time.perf_counter()
     result = run_missions(load_world(world_name), ctl, seeds=[1], config=SimConfig(play_presses=(0.5,)),
