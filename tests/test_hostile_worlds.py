@@ -260,3 +260,57 @@ def test_mutated_world_files_load_and_simulate_or_fail_cleanly(tmp_path: Path) -
         assert result.outcome != "error", f"{label}: {result.detail}"
         loaded += 1
     assert loaded >= 10 and refused >= 10 and loaded + refused == 60
+
+
+@pytest.mark.parametrize(
+    ("start", "message"),
+    [
+        ("{x: 3.42, y: 3.05, heading_deg: 0.0}", "the start (3.42, 3.05) is inside solid 'block-1'"),
+        ("{x: 0.2, y: 3.0, heading_deg: 0.0}", "at the start (0.2, 3) overlaps solid 'wall-1' (0.097 m"),
+    ],
+    ids=["centre-inside-a-block", "body-over-a-wall"],
+)
+def test_a_start_in_or_against_a_solid_is_one_clear_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], start: str, message: str
+) -> None:
+    """A robot cannot start inside a block (and the wall IR assumes it never is, sim/scene.py), nor with
+    its body over one (the first step would push it out, a jump no wheel made): the file and the line of
+    ``start`` in one message, from the loader and from the CLI."""
+    from hillclimb.cli import main
+
+    good = (WORLDS / "nhc1.yaml").read_text()
+    old = "start: {x: 2.79142, y: 0.918, heading_deg: 90.0}"
+    assert old in good
+    path = tmp_path / "world.yaml"
+    path.write_text(good.replace(old, f"start: {start}"))
+    with pytest.raises(WorldError) as err:
+        load_world_file(path)
+    assert message in str(err.value)
+    assert err.value.location.file == str(path)
+    assert err.value.location.line == good.splitlines().index(old) + 1
+    code = main(["show", str(path), "-o", str(tmp_path / "w.png")])
+    out, err_text = capsys.readouterr()
+    assert code != 0 and message in err_text and "Traceback" not in out + err_text
+    assert len(err_text.strip().splitlines()) == 1
+    assert not (tmp_path / "w.png").exists()
+
+
+def test_a_cybersim_robot_placed_in_a_block_is_one_clear_error(tmp_path: Path) -> None:
+    """The same rule on import: NHC1's robot moved into its blocks names the file and the robot's line."""
+    src = cybersim_file("nhc1")
+    text = src.read_text(encoding="utf-8")
+    robot = text.index("ODESimulator_iRobot_Create.lvclass")
+    at = text.index("<Val>2.79142</Val>", robot)
+    moved = text[:at] + "<Val>3.42</Val>" + text[at + len("<Val>2.79142</Val>"):]
+    at = moved.index("<Val>0.91800</Val>", robot)
+    moved = moved[:at] + "<Val>3.05</Val>" + moved[at + len("<Val>0.91800</Val>"):]
+    xml = tmp_path / src.name
+    xml.write_text(moved, encoding="utf-8")
+    resources = src.parent / (src.stem + "RSC")
+    if resources.is_dir():
+        shutil.copytree(resources, tmp_path / resources.name)
+    with pytest.raises(WorldError) as err:
+        import_cybersim(xml)
+    assert "is inside solid" in str(err.value) and err.value.location.file == str(xml)
+    assert err.value.location.line is not None and err.value.location.line < moved.count("\n", 0, robot) + 2
+    import_cybersim(src)  # the file as shipped imports

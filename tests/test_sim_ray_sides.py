@@ -113,7 +113,7 @@ def test_a_ray_from_inside_a_solid_sees_through_it() -> None:
     segs, bounds = scene.segments, scene.seg_bounds
     index = build_index(segs, bounds, BODY_RADIUS + 0.05)
     lo, ir_lo, coll_hi, hi = (int(v) for v in bounds[0])
-    inside = (3.42, 3.05)  # within block-3's footprint (sim/worlds/nhc1.yaml)
+    inside = (3.42, 3.05)  # within blocks 1, 2 and 3 (they overlap, sim/worlds/nhc1.yaml)
     assert not clear_of(*inside, segs, lo, coll_hi, index, 0)
     one = ray_cast(inside[0], inside[1], 1.0, 0.0, segs, ir_lo, hi, WALL_SENSOR_RANGE, index, 1)
     two = ray_cast(inside[0], inside[1], 1.0, 0.0, _two_sided(segs), ir_lo, hi, WALL_SENSOR_RANGE, index, 1)

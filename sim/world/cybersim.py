@@ -36,7 +36,7 @@ from hillclimb.errors import WorldError
 from sim.terrain import Terrain, terrain_from_mesh
 from sim.world.lvdata import LVDocument, Node
 from sim.world.mesh import FLOOR_TOLERANCE, footprint_tuple, mesh_solids
-from sim.world.model import Box, Solid, StartPose, World
+from sim.world.model import Box, Solid, StartPose, World, start_problem
 from sim.world.stl import facet_normals, read_stl
 
 #: margin (m) around the scene's objects when the floor is CyberSim's unbounded flat ground.
@@ -65,7 +65,7 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
     engine = _engine(doc)
     solids: list[Solid] = []
     boxes: list[Box] = []
-    starts: list[tuple[StartPose, str]] = []
+    starts: list[tuple[StartPose, str, int | None]] = []  # pose, robot, its line
     mesh_bounds: list[np.ndarray] = []
     terrains: list[tuple[Terrain, float]] = []
     for obj in engine.elements("Object"):
@@ -77,7 +77,7 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
     robots = engine.child("Robots")
     for obj in robots.elements("Object") if robots is not None else []:
         if obj.lv_class == "ODESimulator_iRobot_Create":
-            starts.append(_robot(doc, obj, warnings))
+            starts.append((*_robot(doc, obj, warnings), obj.line))
         else:
             warnings.append(
                 f"line {obj.line}: robot of class {obj.lv_class!r} ignored (only the iRobot "
@@ -96,6 +96,9 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
     if len(starts) > 1:
         warnings.append(f"{len(starts)} robots; the first ({starts[0][1]}) gives the start pose")
     start = starts[0][0]
+    blocked = start_problem(start, solids)
+    if blocked is not None:
+        raise WorldError(blocked[1], file=doc.path, line=starts[0][2], field="Robots")
     terrain = None
     if terrains:
         if len(terrains) > 1:

@@ -55,7 +55,7 @@ from shapely.geometry import Polygon
 
 from hillclimb.errors import WorldError
 from sim.terrain import Terrain, check_heights
-from sim.world.model import Box, BoxRole, Solid, StartPose, World, hill_problem, vector3
+from sim.world.model import Box, BoxRole, Solid, StartPose, World, hill_problem, start_problem, vector3
 
 FORMAT = "hillclimb-world/1"
 HEADER = f"""\
@@ -389,6 +389,9 @@ def _build(data: Any, file: str | None) -> World:
     problem = hill_problem(boxes)
     if problem is not None:
         raise _fail(problem[1], data, ["boxes", problem[0], "hill"], file)
+    blocked = start_problem(StartPose(x=x, y=y, heading=heading), solids)
+    if blocked is not None:
+        raise _fail(blocked[1], data, ["start"], file)
     return World(
         name=str(data["name"]),
         arena=arena,
