@@ -183,6 +183,10 @@ class SismicSide:
     def queued(self) -> int:
         return max(len(self.interp._external_queue), len(self.interp._internal_queue))
 
+    def leaves(self) -> tuple[str, ...]:
+        """The active leaves of the configuration (sismic's ``leaf_for``), by name."""
+        return tuple(sorted(self.interp.statechart.leaf_for(list(self.interp._configuration))))
+
 
 class CSide:
     """The compiled core through its exported entries (hc_init, hc_step, hc_queue_values, the outbox)."""
@@ -431,19 +435,17 @@ def run_scenario(
             return Outcome(
                 scenario, "diverged", k, f"step {k}: C reported error {c.error()}, sismic did not raise"
             )
-        where = _difference(expected, got) or _leaves_difference(model, expected, c.reported_leaves())
+        where = _difference(expected, got) or _leaves_difference(sis.leaves(), c.reported_leaves())
         if where is not None:
             return Outcome(scenario, "diverged", k, f"step {k}: {where}")
     return Outcome(scenario, "agree", len(scenario.steps))
 
 
-def _leaves_difference(model: ChartModel, expected: Snapshot, reported: tuple[str, ...]) -> str | None:
+def _leaves_difference(leaves: tuple[str, ...], reported: tuple[str, ...]) -> str | None:
     """The C step reports the active leaves it keeps apart from the configuration (rebuilt only by a
-    step that changes it): they must be sismic's configuration's leaves, by name, at most HC_MAX_ACTIVE."""
-    active = set(expected.configuration)
-    leaves = sorted(n for n in active if not any(ch in active for ch in model.states[n].children))
-    if tuple(leaves[:HC_MAX_ACTIVE]) != reported:
-        return f"reported active leaves: sismic {leaves} C {list(reported)}"
+    step that changes it): they must be sismic's, by name, at most HC_MAX_ACTIVE."""
+    if leaves[:HC_MAX_ACTIVE] != reported:
+        return f"reported active leaves: sismic {list(leaves)} C {list(reported)}"
     return None
 
 

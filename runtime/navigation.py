@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from hillclimb.errors import ChartError
 from runtime.grid import DEG, NavigationGrid, x_major
 from runtime.heading import choose_heading, is_lattice_heading, turn_direction, wrap180
+from statecharts.analysis.translatable import RAY_MIN_FREE_MAX
 
 ArgType = str  # "int" | "float" | "bool" (chart types, convention 2)
 
@@ -80,9 +81,6 @@ NAVIGATION_FUNCTIONS: dict[str, FunctionSignature] = {
              "Whether heading_deg is one of the N_DIRECTIONS directions k*360/N (within 1e-6 deg)."),
     )
 }
-
-#: largest RAY_MIN_FREE (HC_NAV_MAX_REACH of generator/c/navigation.h: a ray has no more cells)
-RAY_MIN_FREE_MAX = 1_000_000
 
 #: chart parameters the navigation functions are bound to, with the type each must have.
 BOUND_PARAMETERS: dict[str, type] = {

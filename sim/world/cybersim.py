@@ -98,7 +98,7 @@ def import_cybersim(xml_path: str | Path, *, name: str | None = None) -> tuple[W
     start = starts[0][0]
     blocked = start_problem(start, solids)
     if blocked is not None:
-        raise WorldError(blocked[1], file=doc.path, line=starts[0][2], field="Robots")
+        raise WorldError(blocked, file=doc.path, line=starts[0][2], field="Robots")
     terrain = None
     if terrains:
         if len(terrains) > 1:

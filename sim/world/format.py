@@ -391,7 +391,7 @@ def _build(data: Any, file: str | None) -> World:
         raise _fail(problem[1], data, ["boxes", problem[0], "hill"], file)
     blocked = start_problem(StartPose(x=x, y=y, heading=heading), solids)
     if blocked is not None:
-        raise _fail(blocked[1], data, ["start"], file)
+        raise _fail(blocked, data, ["start"], file)
     return World(
         name=str(data["name"]),
         arena=arena,

@@ -23,7 +23,9 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
+from shapely.geometry import Point, Polygon
 
+from sim.robot import BODY_RADIUS
 from sim.terrain import Terrain
 
 #: what a box is for: a drivable tilted board or an obstacle.
@@ -205,25 +207,20 @@ def is_hill(board: Box, n_ramps: int) -> bool:
     return board.hill if board.hill is not None else n_ramps == 1
 
 
-def start_problem(start: StartPose, solids: Iterable[Solid]) -> tuple[int, str] | None:
-    """What is wrong with a start pose among the world's ``solids``, as (index of the solid to blame,
-    message), or None: the robot's body (radius ``sim.robot.BODY_RADIUS``) must stand clear of every
-    solid. A centre inside a block is a robot that cannot be there (the wall IR, for one, assumes it
-    starts outside every solid, sim/scene.py); a body overlapping one would be pushed out on the first
-    step, a jump no wheel made."""
-    from shapely.geometry import Point, Polygon
-
-    from sim.robot import BODY_RADIUS
-
+def start_problem(start: StartPose, solids: Iterable[Solid]) -> str | None:
+    """What is wrong with a start pose among the world's ``solids``, or None: the robot's body (radius
+    ``sim.robot.BODY_RADIUS``) must stand clear of every solid. A centre inside a block is a robot that
+    cannot be there (the wall IR, for one, assumes it starts outside every solid, sim/scene.py); a body
+    overlapping one would be pushed out on the first step, a jump no wheel made."""
     centre = Point(start.x, start.y)
-    for i, solid in enumerate(solids):
+    for solid in solids:
         footprint = Polygon(solid.footprint)
         if footprint.contains(centre):
-            return i, f"the start ({start.x:g}, {start.y:g}) is inside solid {solid.name!r}"
+            return f"the start ({start.x:g}, {start.y:g}) is inside solid {solid.name!r}"
         gap = footprint.distance(centre)
         if gap < BODY_RADIUS:
-            return i, (f"the robot's body (radius {BODY_RADIUS:g} m) at the start ({start.x:g}, {start.y:g}) "
-                       f"overlaps solid {solid.name!r} ({gap:.3f} m from its centre)")
+            return (f"the robot's body (radius {BODY_RADIUS:g} m) at the start ({start.x:g}, {start.y:g}) "
+                    f"overlaps solid {solid.name!r} ({gap:.3f} m from its centre)")
     return None
 
 

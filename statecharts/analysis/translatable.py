@@ -33,6 +33,7 @@ from statecharts.semantics import lca
 MAX_ACTIVE_LEAVES = 4
 #: ranges the C grid accepts for the navigation parameters (generator/c/navigation.h).
 GRID_CELLS_MAX = 16384
+#: largest RAY_MIN_FREE (HC_NAV_MAX_REACH: a ray has no more cells; runtime.navigation checks it too)
 RAY_MIN_FREE_MAX = 1_000_000
 
 
