@@ -4,7 +4,8 @@ runs them, with a trace, up to the moment the climb begins.
 Prints, over the successful missions of one setting:
 
 * the time share of each chart state up to Climb Hill, and the robot's mean speed there (path length
-  over time: what the state's wheel speeds deliver after accelerations, veers and bumps);
+  over time: what the state's wheel speeds deliver after accelerations, veers and bumps); the same for
+  the climb and descent (from Climb Hill to the mission's end);
 * when the robot first *faced the hill's foot* — its centre within ``--foot`` m in front of the middle
   70 % of the hill's low edge, on the floor, heading within 45° of up the ramp — against when the climb
   began (a robot that faces the foot and does not climb would be a detection fault; one that never
@@ -36,6 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from hillclimb.errors import HillclimbError  # noqa: E402
 from hillclimb.experiments.spec import load_spec  # noqa: E402
 from hillclimb.experiments.tasks import MissionTask, load_task_world, run_batch_of  # noqa: E402
+from sim.trace import Trace  # noqa: E402
 from sim.world.model import World  # noqa: E402
 
 
@@ -54,6 +56,27 @@ def foot_distances(world: World, pose: np.ndarray) -> tuple[np.ndarray, np.ndarr
     front = np.where((u > 0.15) & (u < 0.85) & (front > 0.0), front, np.nan)
     off_up = np.abs((pose[:, 3] - up + math.pi) % (2.0 * math.pi) - math.pi)
     return np.hypot(offset[:, 0], offset[:, 1]), front, off_up
+
+
+def add_shares(share: defaultdict[str, float], path: defaultdict[str, float], trace: Trace,
+               rows: slice) -> None:
+    """Add the time (s) and path length (m) of each chart state over the trace rows ``rows``."""
+    state = trace.state[rows]
+    steps = np.r_[0.0, np.hypot(*np.diff(trace.pose[rows, :2], axis=0).T)]
+    labels = list(trace.state_labels)
+    dt = float(trace.time[1] - trace.time[0])
+    for k in np.unique(state):
+        mine = state == k
+        share[labels[k]] += float(mine.sum()) * dt
+        path[labels[k]] += float(steps[mine].sum())
+
+
+def print_shares(title: str, share: dict[str, float], path: dict[str, float]) -> None:
+    total = sum(share.values())
+    print(title)
+    for name, seconds in sorted(share.items(), key=lambda item: -item[1]):
+        if seconds / total >= 0.005:
+            print(f"  {name:24s} {100 * seconds / total:5.1f} %   {1000 * path[name] / seconds:4.0f} mm/s")
 
 
 def main() -> int:
@@ -80,7 +103,10 @@ def anatomy(args: argparse.Namespace) -> int:
         raise SystemExit(f"{args.spec}: no generated world with a seed in [{args.lo}, {args.hi})")
     share: defaultdict[str, float] = defaultdict(float)
     path: defaultdict[str, float] = defaultdict(float)
+    climb_share: defaultdict[str, float] = defaultdict(float)
+    climb_path: defaultdict[str, float] = defaultdict(float)
     searches: list[float] = []
+    climbs: list[float] = []
     faced_gap: list[float] = []
     near_after = 0.0
     failed = 0
@@ -92,13 +118,9 @@ def anatomy(args: argparse.Namespace) -> int:
                 continue
             tr = result.trace
             end = int(np.searchsorted(tr.time, result.search_time))
-            steps = np.r_[0.0, np.hypot(*np.diff(tr.pose[:end, :2], axis=0).T)]
-            labels = list(tr.state_labels)
-            dt = float(tr.time[1] - tr.time[0])
-            for k in np.unique(tr.state[:end]):
-                rows = tr.state[:end] == k
-                share[labels[k]] += float(rows.sum()) * dt
-                path[labels[k]] += float(steps[rows].sum())
+            add_shares(share, path, tr, slice(0, end))
+            add_shares(climb_share, climb_path, tr, slice(end, len(tr.time)))
+            climbs.append(float(result.mission_time) - result.search_time)
             world = load_task_world(task.world)
             dist, front, off_up = foot_distances(world, tr.pose[:end + 1])
             facing = np.nonzero((front < args.foot) & (off_up < math.radians(45.0))
@@ -109,19 +131,18 @@ def anatomy(args: argparse.Namespace) -> int:
             if len(near):
                 near_after += result.search_time - float(tr.time[near[0]])
             searches.append(result.search_time)
-    total = sum(share.values())
     print(f"{spec.name} [{args.setting or 'defaults'}], worlds {args.lo}-{args.hi - 1}: {len(searches)} "
           f"successes, {failed} other outcomes; median search {statistics.median(searches):.0f} s")
-    print("time share of each state up to Climb Hill, and the robot's mean speed there:")
-    for name, seconds in sorted(share.items(), key=lambda item: -item[1]):
-        if seconds / total >= 0.005:
-            print(f"  {name:24s} {100 * seconds / total:5.1f} %   {1000 * path[name] / seconds:4.0f} mm/s")
+    print_shares("time share of each state up to Climb Hill, and the robot's mean speed there:", share, path)
     gaps = np.array(faced_gap)
     print(f"faced the foot before the climb in {len(gaps)} of {len(searches)} (the others began it from the "
           f"side); climb began within 3 s of the first facing in {int(np.sum(gaps <= 3.0))}, "
           f"median {np.median(gaps) if len(gaps) else math.nan:.1f} s after it")
     print(f"search time after the first pass within {args.near:g} m of the low edge: "
           f"{100 * near_after / sum(searches):.0f} % of all search time")
+    print_shares(f"from Climb Hill to the end (median {statistics.median(climbs):.0f} s; a dead end given up "
+                 "searches again): time share of each state, and the robot's mean speed there:",
+                 climb_share, climb_path)
     return 0
 
 
