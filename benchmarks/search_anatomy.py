@@ -11,7 +11,9 @@ Prints, over the successful missions of one setting:
   began (a robot that faces the foot and does not climb would be a detection fault; one that never
   faced it began its climb from the side, e.g. veering onto the board's low corner in a wall follow);
 * when its centre first came within ``--near`` m of the low edge (any heading) against the climb: the
-  search time spent after that first pass.
+  search time spent after that first pass;
+* when its centre first came within ``--touch`` m of the hill board's outline (its body at or on the
+  board: touching its side, corner or foot) against the climb.
 
 The same rows the sweep stores (``MissionTask.find``), so the figures are deterministic. Run::
 
@@ -31,6 +33,7 @@ from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
+import shapely
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
@@ -79,6 +82,14 @@ def print_shares(title: str, share: dict[str, float], path: dict[str, float]) ->
             print(f"  {name:24s} {100 * seconds / total:5.1f} %   {1000 * path[name] / seconds:4.0f} mm/s")
 
 
+def board_distance(world: World, pose: np.ndarray) -> np.ndarray:
+    """Per trace row: distance of the centre to the hill board's outline seen from above (0 on it)."""
+    hill = world.hill()
+    assert hill is not None
+    board = shapely.Polygon(hill.corners()[:, :2])
+    return np.asarray(shapely.distance(board, shapely.points(pose[:, 0], pose[:, 1])))
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("spec", help="a built-in spec name or spec file with generated worlds")
@@ -88,6 +99,8 @@ def main() -> int:
     ap.add_argument("--foot", type=float, default=0.35,
                     help="m in front of the low edge that count as facing it")
     ap.add_argument("--near", type=float, default=0.5, help="m from the low edge that count as a pass")
+    ap.add_argument("--touch", type=float, default=0.2,
+                    help="m from the board's outline that count as touching it (body radius 0.165)")
     args = ap.parse_args()
     try:
         return anatomy(args)
@@ -109,6 +122,7 @@ def anatomy(args: argparse.Namespace) -> int:
     climbs: list[float] = []
     faced_gap: list[float] = []
     near_after = 0.0
+    touched_gap: list[float] = []
     failed = 0
     for lo in range(0, len(seeds), spec.batch):
         tasks = tuple(MissionTask.find(spec, s, args.setting) for s in seeds[lo:lo + spec.batch])
@@ -130,6 +144,8 @@ def anatomy(args: argparse.Namespace) -> int:
             near = np.nonzero(dist < args.near)[0]
             if len(near):
                 near_after += result.search_time - float(tr.time[near[0]])
+            touch = np.nonzero(board_distance(world, tr.pose[:end + 1]) < args.touch)[0]
+            touched_gap.append(result.search_time - float(tr.time[touch[0]]) if len(touch) else 0.0)
             searches.append(result.search_time)
     print(f"{spec.name} [{args.setting or 'defaults'}], worlds {args.lo}-{args.hi - 1}: {len(searches)} "
           f"successes, {failed} other outcomes; median search {statistics.median(searches):.0f} s")
@@ -140,6 +156,10 @@ def anatomy(args: argparse.Namespace) -> int:
           f"median {np.median(gaps) if len(gaps) else math.nan:.1f} s after it")
     print(f"search time after the first pass within {args.near:g} m of the low edge: "
           f"{100 * near_after / sum(searches):.0f} % of all search time")
+    touched = np.array(touched_gap)
+    print(f"search time after the body first touched the hill's board (within {args.touch:g} m of its "
+          f"outline): {100 * touched.sum() / sum(searches):.0f} % of all search time; median "
+          f"{np.median(touched):.0f} s, over 2 min in {int(np.sum(touched > 120.0))} of {len(touched)}")
     print_shares(f"from Climb Hill to the end (median {statistics.median(climbs):.0f} s; a dead end given up "
                  "searches again): time share of each state, and the robot's mean speed there:",
                  climb_share, climb_path)

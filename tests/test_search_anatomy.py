@@ -37,3 +37,14 @@ def test_foot_geometry_in_front_beside_and_on_the_board() -> None:
     assert off_up[0] < 1e-9 and math.isclose(off_up[1], math.pi, abs_tol=1e-9)
     assert np.isnan(front[2]) and math.isclose(dist[2], 0.50, abs_tol=1e-6)
     assert np.isnan(front[3]) and dist[3] > 0.4
+
+
+def test_board_distance_zero_on_the_board_and_metres_outside() -> None:
+    world = generate_world(seed=2007, family="mixed")
+    hill = world.hill()
+    assert hill is not None
+    up = np.array(hill.e_u[:2]) / np.hypot(*hill.e_u[:2])
+    foot = hill.foot()[:2]
+    poses = np.array([[*(foot + 0.5 * up), 0.0, 0.0, 0.0], [*(foot - 0.3 * up), 0.0, 0.0, 0.0]])
+    on, before = anatomy.board_distance(world, poses)
+    assert on == 0.0 and math.isclose(before, 0.3, abs_tol=1e-6)
