@@ -188,3 +188,17 @@ def test_a_reactive_chart_gets_one_warning(tmp_path: Path) -> None:
     )
     traps = [f for f in check_model(load_chart(path)) if f.kind == "trap"]
     assert [(f.severity, f.element) for f in traps] == [("warning", "state root")]
+
+
+def test_a_bool_parameter_is_a_switch_both_of_whose_values_count(tmp_path: Path) -> None:
+    # an option that is off by default (improved.yaml's BLIND_FOLLOW) guards a transition that runs as soon
+    # as a user switches it on: not a never-true guard; a guard false under both values still is
+    path = tmp_path / "c.yaml"
+    path.write_text(
+        "statechart:\n  name: c\n  preamble: |\n    OPTION: bool = False\n  root state:\n    name: root\n"
+        "    initial: a\n    states:\n      - name: a\n        transitions:\n"
+        "          - target: b\n            guard: OPTION and bumpLeft\n"
+        "          - target: b\n            guard: OPTION and not OPTION\n            priority: 1\n"
+        "      - name: b\n")
+    found = [f for f in check_model(load_chart(path)) if f.kind == "never_true"]
+    assert [f.message for f in found] == ["guard 'OPTION and not OPTION' can never be true"]

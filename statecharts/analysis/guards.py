@@ -4,8 +4,10 @@ The encoder reads each guard's typed tree (:mod:`statecharts.code`, built once b
 checks), so it reasons about exactly the code that was checked and that sismic and the C run.
 
 Names get z3 constants of their declared sort: declarations (parameters fixed at their value unless
-they declare a range, variables within their range if any), interface inputs per convention 3
-(``u1`` flags ``Bool``, integers ``Int`` within their C type's bounds, accelerometer ``Real``),
+they declare a range — a ``bool`` parameter is a switch and takes both values, so an option that is off
+by default does not make its transitions "never true" — variables within their range if any),
+interface inputs per convention 3 (``u1`` flags ``Bool``, integers ``Int`` within their C type's bounds,
+accelerometer ``Real``),
 navigation functions and ``math.<fn>`` as uninterpreted functions of the right sort, and sismic's
 ``after``/``idle``/``active`` as free Booleans (time and configuration are not modelled). Python's
 ``/`` is real division; ``//`` and ``%`` use z3's integer division (equal to Python's for positive
@@ -51,7 +53,7 @@ class GuardEncoder:
             const = z3.Const(name, _SORTS[decl.type]())
             if decl.range is not None:
                 self.domain.append(z3.And(const >= decl.range[0], const <= decl.range[1]))
-            elif decl.kind == "parameter":
+            elif decl.kind == "parameter" and decl.type != "bool":  # a bool parameter: both values
                 self.domain.append(const == _value(decl.value, decl.type))
         elif name in INPUTS or name in OUTPUTS:
             field = INPUTS.get(name) or OUTPUTS[name]

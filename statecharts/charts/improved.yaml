@@ -25,9 +25,10 @@
 #                  not DECOY_BACKUP mm blind backwards, which backed up the board and off it (seventh round).
 #                  Option DECOY_EDGE (README): the turn backs up a little when the forward-moving wheel's cliff
 #                  sensor fires - 7 / 0 design worlds, 0 / 2 fresh ones, so not the default.
-#   BLIND_FOLLOW   a bump the wall sensor never sees while Bump Turn turns (an obstacle below the sensor:
-#                  mostly a ramp board's low side, whose foot is a few decimetres away) is followed too,
-#                  veering toward it; before, the grid turned away from the hill (ninth round).
+#   BLIND_FOLLOW   an option (ninth round, README): a bump the wall sensor never sees while Bump Turn turns
+#                  (an obstacle below the sensor: mostly a ramp board's low side, its foot a few decimetres
+#                  on) is followed, veering toward it - 5 % faster on the design worlds, but on fresh ones it
+#                  lost 10 missions and won 5, so not the default (the rule declared with them).
 # Headings in degrees CCW from the start heading (netAngle, SPEC §3); moves and turns are differences
 # since their start (d0 / a0), so both odometry conventions work (as search.yaml and climb.yaml).
 statechart:
@@ -84,7 +85,7 @@ statechart:
     FOLLOW_NEAR: int = 600  # wallSignal above which the follower veers away [0, 4095]
     FOLLOW_FAR: int = 250  # wallSignal below which the follower veers toward the wall [0, 4095]
     FOLLOW_EVERY: int = 1  # grid turns (straight legs chosen on the grid) between two wall follows (1: after a follow, the next wall met is followed again) [1, 1000]
-    BLIND_FOLLOW: bool = True  # a bump the wall sensor never sees in Bump Turn's turn (BUMP_TURN_LIMIT without a wall signal: an obstacle below the sensor, mostly a ramp board's low side) is followed too, veering toward it (false: the eighth round) (ninth round)
+    BLIND_FOLLOW: bool = False  # a bump the wall sensor never sees in Bump Turn's turn (BUMP_TURN_LIMIT without a wall signal: an obstacle below the sensor, mostly a ramp board's low side) is followed too, veering toward it (false: the eighth round; true: the ninth round's option - design 15 554 / 15 553 of 16 000, 5 % faster; fresh 387 / 392 of 400, so not the default)
     BUMP_FOLLOW: bool = True  # an obstacle bumped in the search is followed too, once Bump Turn has it on the right (false: the third round) (fourth round)
     FOLLOW_CLOSE: float = 2.0  # cells: a follow back this close to where it began, after FOLLOW_LOOP_MIN mm, has gone once round an obstacle and ends (0: never, the third round) [0.0, 100.0] (fourth round; 2.0 from its tune)
     FOLLOW_LOOP_MIN: int = 2000  # mm followed before a return to the start counts as a closed loop [0, 100000]
