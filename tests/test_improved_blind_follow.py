@@ -6,8 +6,21 @@ not the default: it lost on its fresh sets); the default turns to the grid's hea
 
 from __future__ import annotations
 
+import dataclasses
+import math
+
+from chart_bench import CHARTS
 from test_improved_follow_loop import bump_to_bump_turn
 from test_improved_recovery import Bench
+
+from generator.equivalence import Lockstep
+from hillclimb.experiments.spec import load_spec
+from hillclimb.experiments.tasks import MissionTask, run_missions_of
+from runtime.sismic_controller import SismicController
+from sim.config import SimConfig
+from sim.controllers import create_controller
+from sim.mission import MissionResult, run_missions, start_jitter
+from sim.world.generate import generate_world
 
 BUMP_TURN_LIMIT = 90
 
@@ -44,3 +57,36 @@ def test_a_bump_the_wall_sensor_sees_is_followed_as_before() -> None:
     b = Bench(BLIND_FOLLOW="true")
     bump_to_bump_turn(b, grid_turn_first=True)
     assert b.tick(netAngle=int(b.inputs["netAngle"][0]) + 20, wallSignal=900) == "Follow Straight"
+
+
+def test_closed_loop_the_unseen_low_corner_is_followed_onto_the_foot() -> None:
+    """Design world 2039 (seed 0, as improved-ablation-round9 runs it): at 80.2 s a grid leg bumps the hill
+    board's low corner and Bump Turn turns 90 deg without a wall signal. The eighth round's chart turns to
+    the grid (the climb begins at 308 s); with BLIND_FOLLOW the robot veers toward the corner and is on the
+    foot within 10 s. Then sismic and C in lockstep over the same 100 s (generator.equivalence)."""
+    spec = load_spec("improved-ablation-round9")
+    runs: dict[str, MissionResult] = {}
+    for key in ("BLIND_FOLLOW=false", "BLIND_FOLLOW=true"):
+        task = dataclasses.replace(MissionTask.find(spec, 2039, key), max_time=400.0)
+        (runs[key],) = run_missions_of(task, record=True)
+    off, on = runs["BLIND_FOLLOW=false"], runs["BLIND_FOLLOW=true"]
+    assert off.search_time is not None and off.search_time > 300.0
+    assert on.search_time is not None and 80.0 < on.search_time < 90.0
+    assert on.trace is not None
+    labels = list(on.trace.state_labels)
+    before = on.trace.state[on.trace.time < on.search_time]
+    blind = [i for i in range(1, len(before)) if labels[before[i - 1]] == "Bump Turn"
+             and labels[before[i]] == "Follow Toward"]
+    assert len(blind) == 1  # the follow that reached the foot began as a blind one
+    until = 100.0
+    world = generate_world(seed=2039, family="mixed")
+    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
+    config = SimConfig()
+    params = {"BLIND_FOLLOW": "true"}
+    chart = CHARTS / "improved.yaml"
+    lockstep = Lockstep(SismicController(1, chart=chart, params=params, period_s=config.dt),
+                        create_controller("c", n=1, chart=chart, params=params, seed=0), period_s=config.dt)
+    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis", max_time=until,
+                 start_poses=[pose])
+    assert lockstep.divergence is None, lockstep.divergence
+    assert int(lockstep.compared[0]) >= int(on.search_time / config.dt)
