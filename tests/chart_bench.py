@@ -5,14 +5,37 @@ Shared by the search, climb and controller chart tests (tests/ is on sys.path un
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 
+from generator.equivalence import Lockstep
 from runtime.sismic_controller import SismicController
+from sim.config import SimConfig
+from sim.controllers import create_controller
 from sim.interface import empty_inputs
+from sim.mission import run_missions, start_jitter
+from sim.world.generate import generate_world
 
 CHARTS = Path(__file__).resolve().parent.parent / "statecharts" / "charts"
+
+
+def design_lockstep(world_seed: int, params: dict[str, str], max_time: float) -> Lockstep:
+    """sismic and the generated C of the improved chart in lockstep (generator.equivalence) for
+    ``max_time`` s on design world ``mixed`` ``world_seed`` as its sweeps run seed 0 (thesis faults,
+    5 cm / 10 deg start jitter); the returned lockstep holds the first divergence (or None) and the ticks
+    compared."""
+    world = generate_world(seed=world_seed, family="mixed")
+    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
+    config = SimConfig()
+    chart = CHARTS / "improved.yaml"
+    lockstep = Lockstep(SismicController(1, chart=chart, params=params, period_s=config.dt),
+                        create_controller("c", n=1, chart=chart, params=params or None, seed=0),
+                        period_s=config.dt)
+    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis", max_time=max_time,
+                 start_poses=[pose])
+    return lockstep
 
 
 class ChartBench:

@@ -7,20 +7,15 @@ not the default: it lost on its fresh sets); the default turns to the grid's hea
 from __future__ import annotations
 
 import dataclasses
-import math
 
-from chart_bench import CHARTS
+from chart_bench import design_lockstep
 from test_improved_follow_loop import bump_to_bump_turn
 from test_improved_recovery import Bench
 
-from generator.equivalence import Lockstep
 from hillclimb.experiments.spec import load_spec
 from hillclimb.experiments.tasks import MissionTask, run_missions_of
-from runtime.sismic_controller import SismicController
 from sim.config import SimConfig
-from sim.controllers import create_controller
-from sim.mission import MissionResult, run_missions, start_jitter
-from sim.world.generate import generate_world
+from sim.mission import MissionResult
 
 BUMP_TURN_LIMIT = 90
 
@@ -78,15 +73,7 @@ def test_closed_loop_the_unseen_low_corner_is_followed_onto_the_foot() -> None:
     blind = [i for i in range(1, len(before)) if labels[before[i - 1]] == "Bump Turn"
              and labels[before[i]] == "Follow Toward"]
     assert len(blind) == 1  # the follow that reached the foot began as a blind one
-    until = 100.0
-    world = generate_world(seed=2039, family="mixed")
-    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
     config = SimConfig()
-    params = {"BLIND_FOLLOW": "true"}
-    chart = CHARTS / "improved.yaml"
-    lockstep = Lockstep(SismicController(1, chart=chart, params=params, period_s=config.dt),
-                        create_controller("c", n=1, chart=chart, params=params, seed=0), period_s=config.dt)
-    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis", max_time=until,
-                 start_poses=[pose])
+    lockstep = design_lockstep(2039, {"BLIND_FOLLOW": "true"}, 100.0)
     assert lockstep.divergence is None, lockstep.divergence
     assert int(lockstep.compared[0]) >= int(on.search_time / config.dt)

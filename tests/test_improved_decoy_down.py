@@ -12,23 +12,17 @@ cliff sensor of its forward-moving wheel fires) is tested on design world 2510.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 import pytest
 from test_improved_recovery import Bench, bump_into_backup
 
-from generator.equivalence import Lockstep
 from hillclimb.experiments.spec import load_spec
 from hillclimb.experiments.tasks import MissionTask, run_missions_of
-from runtime.sismic_controller import SismicController
 from sim.config import SimConfig
-from sim.controllers import create_controller
-from sim.mission import MissionResult, run_missions, start_jitter
-from sim.world.generate import generate_world
-from tests.chart_bench import CHARTS
+from sim.mission import MissionResult
+from tests.chart_bench import design_lockstep
 
-CHART = CHARTS / "improved.yaml"
 WORLDS = (2025, 2030)
 
 
@@ -79,15 +73,8 @@ def test_the_blind_back_up_it_replaces_backed_up_the_board_and_fell() -> None:
 
 def test_sismic_and_c_agree_through_the_decoy_states() -> None:
     """Lockstep (generator.equivalence) on design world 2025 until past its first Decoy Drive."""
-    world = generate_world(seed=2025, family="mixed")
-    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
-    config = SimConfig()
-    reference = SismicController(1, chart=CHART, params={}, period_s=config.dt)
-    other = create_controller("c", n=1, chart=CHART, seed=0)
-    lockstep = Lockstep(reference, other, period_s=config.dt)
     first = episodes(mission(2025), "Decoy Drive")[0][1]
-    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis",
-                 max_time=(first + 200) * config.dt, start_poses=[pose])
+    lockstep = design_lockstep(2025, {}, (first + 200) * SimConfig().dt)
     assert lockstep.divergence is None, lockstep.divergence
     assert int(lockstep.compared[0]) >= first
 

@@ -11,23 +11,18 @@ used here.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
-from generator.equivalence import Lockstep
 from hillclimb.experiments.spec import load_spec
 from hillclimb.experiments.tasks import MissionTask, run_missions_of
-from runtime.sismic_controller import SismicController
 from sim.config import SimConfig
-from sim.controllers import create_controller
-from sim.mission import MissionResult, run_missions, start_jitter
+from sim.mission import MissionResult
 from sim.world.generate import generate_world
-from tests.chart_bench import CHARTS
+from tests.chart_bench import design_lockstep
 
-CHART = CHARTS / "improved.yaml"
 WORLD = 2134
 
 
@@ -71,14 +66,7 @@ def test_sismic_and_c_agree_with_ray_min_free() -> None:
     n = min(len(thesis.trace.time), len(option.trace.time))
     differ = np.flatnonzero(np.any(thesis.trace.pose[:n] != option.trace.pose[:n], axis=1))
     assert differ.size and thesis.trace.time[differ[0]] < until - 50.0
-    world = generate_world(seed=WORLD, family="mixed")
-    pose = start_jitter(world, seed=0, position_sd=0.05, heading_sd=math.radians(10.0))
     config = SimConfig()
-    params = {"RAY_MIN_FREE": "3"}
-    reference = SismicController(1, chart=CHART, params=params, period_s=config.dt)
-    other = create_controller("c", n=1, chart=CHART, params=params, seed=0)
-    lockstep = Lockstep(reference, other, period_s=config.dt)
-    run_missions(world, lockstep, seeds=[0], config=config, faults="thesis", max_time=until,
-                 start_poses=[pose])
+    lockstep = design_lockstep(WORLD, {"RAY_MIN_FREE": "3"}, until)
     assert lockstep.divergence is None, lockstep.divergence
     assert int(lockstep.compared[0]) >= int(until / config.dt) - 1
