@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import sqlite3
 import statistics
 import sys
 from collections.abc import Callable
@@ -38,7 +37,8 @@ sys.path.insert(0, str(REPO))
 
 from hillclimb.errors import HillclimbError  # noqa: E402
 from hillclimb.experiments.executor import run_sweep  # noqa: E402
-from hillclimb.experiments.spec import load_spec  # noqa: E402
+from hillclimb.experiments.spec import ExperimentSpec, load_spec  # noqa: E402
+from hillclimb.experiments.store import ResultStore  # noqa: E402
 
 CHART = REPO / "statecharts" / "charts" / "improved.yaml"
 DESIGN = "worlds: [{generate: {seeds: [2000, 2400], family: mixed}}]\nseeds: {seeds}"
@@ -208,15 +208,15 @@ batch: 10
     return spec
 
 
-def compare(db: Path, seeds: int) -> None:
+def compare(db: Path, spec: ExperimentSpec) -> None:
     """Per setting: success and median, and paired against the chart's setting (key ''), over the
-    runs of the first ``seeds`` seeds (the terrain probe: all 50)."""
-    with sqlite3.connect(db) as con:
-        rows = con.execute("select setting_key, world, seed, outcome, mission_time from runs "
-                           "where world = 'ramps-and-hills' or seed < ?", (seeds,)).fetchall()
+    stored runs of ``spec``'s seeds (a database may hold more: ``--seeds 10`` after ``--seeds 1``)."""
+    with ResultStore(db, readonly=True) as store:
+        rows = [r for r in store.runs(spec.hash) if r["seed"] in spec.seeds]
     by: dict[str, dict[tuple[str, int], tuple[str, float]]] = {}
-    for key, world, seed, outcome, time in rows:
-        by.setdefault(key, {})[(world, seed)] = (outcome, float(time))
+    for r in rows:
+        run = (r["outcome"], float(r["mission_time"]))
+        by.setdefault(r["setting_key"], {})[(r["world"], r["seed"])] = run
     base = by[""]
     for key in sorted(by, key=len):
         runs = by[key]
@@ -253,7 +253,7 @@ def main() -> int:
             db = args.out / f"{name}.db"
             run_sweep(spec, db=db)
             print(f"{name} ({db}):")
-            compare(db, args.seeds)
+            compare(db, spec)
     except (ChartChanged, HillclimbError) as exc:
         raise SystemExit(f"error: {exc}") from None
     return 0
