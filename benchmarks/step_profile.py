@@ -45,7 +45,7 @@ from step_sections import SECTIONS, _cycles, cycles_overhead, timed_advance
 
 from generator.oi_stream import encode_frames
 from sim.borrow import borrowed
-from sim.config import C_ACC, C_BOTH, C_DT, C_MAXSTEP, C_SUB, C_TBOTH
+from sim.config import C_ACC, C_BOTH, C_DT, C_FALL, C_SUB, C_TBOTH
 from sim.contacts import ray_cast, resolve_xy, touch_scan
 from sim.controllers import create_controller
 from sim.engine import NOISE_ROBOT_BLOCKS, Simulator, advance, wheels_on_ground
@@ -442,7 +442,7 @@ def _time_surface(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, inde
     for _ in range(reps):
         for i in range(states.shape[0]):
             row[:] = states[i]
-            acc += change_surface(row, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index)
+            acc += change_surface(row, ramps, cfg[C_FALL], segs, bounds[0, 0], bounds[0, 2], index)
     return acc
 
 

@@ -19,7 +19,7 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 from sim.borrow import borrowed
-from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP
+from sim.config import C_ACC, C_DECEL, C_DT, C_FALL, C_SUB, C_VMAX, C_WDROP
 from sim.contacts import resolve_xy
 from sim.engine import W_BOUNDS, W_CFG, W_INDEX, W_RAMPS, W_SEGS, _held, wheels_on_ground
 from sim.kinematics import (
@@ -208,7 +208,7 @@ def timed_advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, righ
             split[1] += c2 - c1
             if surf == 0:  # on the floor only ramp entry can happen (change_surface's floor half)
                 leave_floor(st, ramps)
-            elif change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
+            elif change_surface(st, ramps, cfg[C_FALL], segs, bounds[0, 0], bounds[0, 2], index):
                 fell = True
                 break
             if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):

@@ -21,7 +21,8 @@ C_DT, C_SUB, C_VMAX, C_ACC, C_DECEL, C_MAXSTEP, C_CLIFF, C_WDROP, C_WTHR, C_ODO 
 C_BOTH, C_TOPZ, C_STUCKT, C_STUCKD, C_ENDFALSE, C_MAXTICKS = range(10, 16)
 #: tan(C_BOTH) for the bumper scan's tests without atan2 (sim.contacts.touch_scan); NaN: none of them
 C_TBOTH = 16
-C_SIZE = 17
+C_FALL = 17
+C_SIZE = 18
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,15 @@ class SimConfig:
     :param body_clearance: ground clearance; ramp side edges higher than this block a floor robot, m.
     :param cliff_depth: ground this far below a cliff sensor counts as a drop, m.
     :param wheel_drop_depth: ground this far below a wheel's contact point drops the wheel, m.
+    :param fall_depth: a robot whose centre leaves a board over an edge higher than this falls
+        (``fell``); over a lower edge it steps down to the floor, m. **Source: a physical argument** —
+        the model's own wheel travel: a wheel over ground up to ``wheel_drop_depth`` (2 cm) down still
+        touches it and drives (``sim.engine.wheels_on_ground``), so over such an edge the wheels keep
+        the robot on its support and it steps down; beyond it the wheel hangs and the body tips over the
+        edge. It was ``max_step`` (1.5 cm, the step a wheel can *climb*) until 2026-12-25: edges of
+        1.5–2 cm, off a board's low side, were falls while the wheels there had traction. Plausible
+        range 1.5–6 cm (what a Create survives stepping down is not documented); ``hillclimb sweep
+        sensitivity`` shows what depends on it (README, reproduction).
     :param wall_threshold: ``wallSignal`` above which the boolean ``wall`` is true.
     :param wall_sensor_height: height of the wall IR ray above the robot's surface, m; a ramp is seen
         from the floor where its surface is higher than this.
@@ -72,6 +82,7 @@ class SimConfig:
     body_clearance: float = 0.015
     cliff_depth: float = 0.02
     wheel_drop_depth: float = 0.02
+    fall_depth: float = 0.02
     wall_threshold: float = 150.0
     wall_sensor_height: float = 0.06
     odometry: str = "thesis"
@@ -87,7 +98,7 @@ class SimConfig:
     def __post_init__(self) -> None:
         positive = ("dt", "max_wheel_speed", "wheel_accel", "contact_decel_time", "stuck_time",
                     "stuck_distance", "top_zone", "cliff_depth", "wheel_drop_depth")
-        non_negative = ("max_step", "body_clearance", "wall_threshold", "wall_sensor_height")
+        non_negative = ("max_step", "fall_depth", "body_clearance", "wall_threshold", "wall_sensor_height")
         for name in positive + non_negative:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -148,6 +159,7 @@ class SimConfig:
         out[C_TBOTH] = math.tan(out[C_BOTH]) if 0.0 < out[C_BOTH] < 1.5 else math.nan
         out[[C_TOPZ, C_STUCKT, C_STUCKD]] = [self.top_zone, self.stuck_time, self.stuck_distance]
         out[C_ENDFALSE] = float(self.end_on_false_hill)
+        out[C_FALL] = self.fall_depth
         out[C_MAXTICKS] = max_ticks
         return out
 

@@ -28,7 +28,7 @@ from numba import njit
 
 from hillclimb.errors import SimulationError
 from sim.borrow import borrowed
-from sim.config import C_ACC, C_DECEL, C_DT, C_MAXSTEP, C_SUB, C_VMAX, C_WDROP, SimConfig
+from sim.config import C_ACC, C_DECEL, C_DT, C_FALL, C_SUB, C_VMAX, C_WDROP, SimConfig
 from sim.contacts import CONTACT_SLOP, resolve_xy
 from sim.faults import FaultProfile, NoiseSource, resolve
 from sim.interface import empty_inputs
@@ -108,7 +108,7 @@ def _terrain_drop(cfg: np.ndarray, u: float, v: float, c: float, s: float, zc: f
 def wheels_on_ground(st: np.ndarray, ramps: np.ndarray, cfg: np.ndarray) -> tuple[bool, bool, bool]:
     """Whether the left wheel, right wheel and caster touch ground: the ground below the contact point
     is at most ``wheel_drop_depth`` down (the wheel's suspension travel; beyond it the wheel-drop
-    switch fires, :mod:`sim.sensors`)."""
+    switch fires, :mod:`sim.sensors`), or the robot is stepping down over a low edge (``fall_depth``)."""
     surf = int(st[S_SURF])
     if surf == 0 and not has_terrain(cfg):
         return True, True, True
@@ -121,6 +121,12 @@ def wheels_on_ground(st: np.ndarray, ramps: np.ndarray, cfg: np.ndarray) -> tupl
         dr = _terrain_drop(cfg, u, v, c, s, zc, gx, gy, 1)
         dc = _terrain_drop(cfg, u, v, c, s, zc, gx, gy, 2)
         return dl <= limit, dr <= limit, dc <= limit
+    if 0.0 < drop_depth(surf, ramps, u, v) <= cfg[C_FALL]:
+        # the centre is past a board edge no higher than fall_depth: the robot has stepped down and
+        # straddles the edge, wheels on the floor, until its body clears the board (change_surface).
+        # Without this the wheel beyond the edge read the board's plane extended over the floor, spun
+        # free, and the robot pivoted up the slope until the edge was high enough to be a fall
+        return True, True, True
     left = drop_depth(surf, ramps, u + c * WHEEL_F[0] - s * WHEEL_L[0], v + s * WHEEL_F[0] + c * WHEEL_L[0])
     right = drop_depth(surf, ramps, u + c * WHEEL_F[1] - s * WHEEL_L[1], v + s * WHEEL_F[1] + c * WHEEL_L[1])
     caster = drop_depth(surf, ramps, u + c * WHEEL_F[2] - s * WHEEL_L[2], v + s * WHEEL_F[2] + c * WHEEL_L[2])
@@ -191,7 +197,7 @@ def initialize(states: np.ndarray, segs: np.ndarray, bounds: np.ndarray, index: 
         w_ramps = ramps[worlds[w, W_RAMPS]:worlds[w + 1, W_RAMPS]]
         w_cfg = cfg[worlds[w, W_CFG]:worlds[w + 1, W_CFG]]
         st = states[i]
-        change_surface(st, w_ramps, w_cfg[C_MAXSTEP], w_segs, w_bounds[0, 0], w_bounds[0, 2], w_index)
+        change_surface(st, w_ramps, w_cfg[C_FALL], w_segs, w_bounds[0, 0], w_bounds[0, 2], w_index)
         _finish_tick(st, pose, w_segs, w_bounds, w_index, w_ramps, w_cfg, faults, noise[i, row], rec, i,
                      presses, 0)
         st[S_ANCX], st[S_ANCY], st[S_ANCZ], st[S_ANCT] = st[S_X], st[S_Y], st[S_Z], 0.0
@@ -309,7 +315,7 @@ def advance(states: np.ndarray, active: np.ndarray, left: np.ndarray, right: np.
             st[S_CONTACT] = 1.0 if pressed or (contact and st[S_CONTACT] > 0) else 0.0
             if surf == 0:  # on the floor only ramp entry can happen (change_surface's floor half)
                 leave_floor(st, ramps)
-            elif change_surface(st, ramps, cfg[C_MAXSTEP], segs, bounds[0, 0], bounds[0, 2], index):
+            elif change_surface(st, ramps, cfg[C_FALL], segs, bounds[0, 0], bounds[0, 2], index):
                 fell = True
                 break
             if terrain and surf == 0 and over_drop(cfg, st[S_U], st[S_V]):

@@ -184,10 +184,11 @@ def leave_floor(state: np.ndarray, ramps: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: np.ndarray, lo: int,
+def change_surface(state: np.ndarray, ramps: np.ndarray, fall_depth: float, segs: np.ndarray, lo: int,
                    hi: int, index: np.ndarray) -> bool:
     """Apply floor↔ramp transitions (``segs[lo:hi]``: the floor's ``COLLIDE`` rows, see
-    :func:`floor_clear`); returns True when the centre is over a drop (the robot fell)."""
+    :func:`floor_clear`); returns True when the centre is over a drop deeper than ``fall_depth``
+    (``SimConfig.fall_depth``: the robot fell); over a shallower edge it steps down to the floor."""
     surf = int(state[S_SURF])
     if surf == 0:
         leave_floor(state, ramps)
@@ -199,7 +200,7 @@ def change_surface(state: np.ndarray, ramps: np.ndarray, max_step: float, segs: 
             to_floor(state, ramps)
         return False
     if u > ramp[R_LEN] or v < 0.0 or v > ramp[R_WID]:
-        if plane_height(ramp, u, v) > max_step:
+        if plane_height(ramp, u, v) > fall_depth:
             return True  # centre of mass over the edge: the robot falls off (SPEC §2 "fell")
         if floor_clear(state, ramps, segs, lo, hi, index):
             to_floor(state, ramps)

@@ -81,8 +81,10 @@ def test_sismic_and_c_agree_through_the_decoy_states() -> None:
 
 def test_the_decoy_edge_option_keeps_the_turning_wheel_off_the_side_edge() -> None:
     """Design 2510 (DECOY_EDGE, an option): at 1 715.6 s the Decoy Turn's forward-moving left wheel drives
-    over the side edge its cliff sensor has seen since 1 714.1 s and drops (the robot then pivots about it
-    and falls); with DECOY_EDGE=3 the turn backs up first and no drive wheel drops in a Decoy Turn."""
+    over the side edge its cliff sensor has seen since 1 714.1 s and drops (before 0.2.0 the robot then
+    pivoted about it and fell; with the step-down rule, README "The simulator", it steps off the board's
+    low side and the mission goes on); with DECOY_EDGE=3 the turn backs up first and no drive wheel drops
+    in a Decoy Turn."""
 
     def dropped_in_turn(result: MissionResult) -> int:
         assert result.trace is not None
@@ -91,7 +93,7 @@ def test_the_decoy_edge_option_keeps_the_turning_wheel_off_the_side_edge() -> No
         return sum(int(drop[a:b].sum()) for a, b in episodes(result, "Decoy Turn"))
 
     results = {edge: mission(2510, setting, 1800.0) for edge, setting in (("0", ""), ("3", "DECOY_EDGE=3"))}
-    assert dropped_in_turn(results["0"]) > 0 and results["0"].outcome == "fell"
+    assert dropped_in_turn(results["0"]) > 0 and results["0"].outcome != "fell"
     assert episodes(results["3"], "Decoy Back")
     assert dropped_in_turn(results["3"]) == 0
 

@@ -160,3 +160,36 @@ def test_a_box_lying_on_the_ramp_blocks_a_robot_on_the_ramp() -> None:
     # stopped with the body touching the box's low face at u = 1.4 - 0.15
     z = tr.pose[-1, 2]
     assert z / math.sin(TILT) == pytest.approx(1.4 - 0.15 - BODY_RADIUS, abs=1e-6)
+
+
+@pytest.mark.parametrize("u", [0.03, 0.10])
+def test_a_robot_steps_down_a_board_side_no_higher_than_fall_depth(u: float) -> None:
+    # heading across the board near its low end: the side edge there is u·sin θ high (0.6 / 1.9 cm).
+    # The centre passes the edge, the robot straddles it with its wheels on the floor and drives straight
+    # on until its body clears the board, then it is on the floor - no fall, no pivot, no teleport.
+    # (Before: the wheel past the edge read the board's plane extended over the floor, spun free, the
+    # robot pivoted up the slope and `fell` once the edge there passed 1.5 cm.)
+    x, y = ramp_point(u, 0.0)
+    res = run(ramp_world(StartPose(x, y, math.pi / 2)), script(drive(100)), seconds=12.0)
+    tr = res.trace
+    assert res.outcome == "timeout"
+    assert tr.pose[-1, 4] == 0 and tr.pose[-1, 2] == 0.0  # on the floor
+    assert np.all(np.abs(tr.pose[:, 3] - math.pi / 2) < 1e-9)  # straight across, never turned
+    assert tr.pose[:, 2].max() <= u * math.sin(TILT) + 1e-9  # never climbed toward a higher edge
+    step = np.hypot(np.diff(tr.pose[:, 0]), np.diff(tr.pose[:, 1]))
+    assert step.max() <= 0.1 * 0.015 + 1e-9  # no jump onto the floor
+    # it left the board once its body cleared the board's side where that is a floor wall (higher than
+    # the body clearance): about a body radius past the side
+    first = int(np.argmax(tr.pose[:, 4] == 0))
+    assert 0.9 * BODY_RADIUS < tr.pose[first, 1] - RAMP_WIDTH / 2 < BODY_RADIUS + 0.002
+
+
+def test_a_side_edge_higher_than_fall_depth_is_a_fall() -> None:
+    x, y = ramp_point(0.10, 0.0)  # edge 1.9 cm high where the centre leaves
+    start = StartPose(x, y, math.pi / 2)
+    assert run(ramp_world(start), script(drive(100)), seconds=12.0).outcome == "timeout"
+    low = run(ramp_world(start), script(drive(100)), seconds=12.0, config=SimConfig(fall_depth=0.015))
+    assert low.outcome == "fell" and low.trace.pose[-1, 1] == pytest.approx(RAMP_WIDTH / 2, abs=0.002)
+    x, y = ramp_point(0.12, 0.0)  # 2.3 cm
+    high = run(ramp_world(StartPose(x, y, math.pi / 2)), script(drive(100)), seconds=12.0)
+    assert high.outcome == "fell" and high.trace.pose[-1, 2] == pytest.approx(0.12 * math.sin(TILT), abs=1e-3)
