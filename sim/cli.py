@@ -47,7 +47,7 @@ BUILTIN_WORLDS = (", ".join(sorted(p.stem for p in _WORLDS_DIR.glob("*.yaml")))
                   + "; ramps-and-hills, imported from the CyberSim folder when first used")
 
 
-def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
+def check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
     if path.suffix.lower() not in allowed:
         raise SimulationError(f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option)
 
@@ -56,7 +56,7 @@ def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> N
 MAX_MISSION_TIME = 1e6
 
 
-def _output_folder(path: Path, option: str) -> None:
+def output_folder(path: Path, option: str) -> None:
     """Create the folder of an output file before the mission runs, so an uncreatable or read-only
     folder is one clear error at once instead of a traceback after the simulation (issue 12 item 6)."""
     folder = path.parent
@@ -68,7 +68,7 @@ def _output_folder(path: Path, option: str) -> None:
         raise SimulationError(f"cannot write into folder {folder}", field=option)
 
 
-def _write_output(option: str, path: Path, write: Callable[[], object]) -> None:
+def write_output(option: str, path: Path, write: Callable[[], object]) -> None:
     try:
         write()
     except OSError as exc:
@@ -181,14 +181,14 @@ def run(
             field="--max-time",
         )
     if plot is not None:
-        _check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
-        _output_folder(plot, "--plot")
+        check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
+        output_folder(plot, "--plot")
     if trace is not None:
-        _check_output_suffix(trace, (".npz",), "--trace")
-        _output_folder(trace, "--trace")
+        check_output_suffix(trace, (".npz",), "--trace")
+        output_folder(trace, "--trace")
     if replay is not None:
-        _check_output_suffix(replay, (".html", ".htm"), "--replay")
-        _output_folder(replay, "--replay")
+        check_output_suffix(replay, (".html", ".htm"), "--replay")
+        output_folder(replay, "--replay")
     the_world = load_world(world)
     ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
     config, profile = apply_settings(parse_assignments(sim or []), SimConfig(odometry=odometry.value),
@@ -218,7 +218,7 @@ def run(
     result = results[0]
     recorded = result.trace
     if trace is not None and recorded is not None:
-        _write_output("--trace", trace, lambda: recorded.save(trace))
+        write_output("--trace", trace, lambda: recorded.save(trace))
     if plot is not None and recorded is not None:
         from runtime.trace_phases import trace_events, trace_phases
         from sim.world.picture import save_world_picture
@@ -227,7 +227,7 @@ def run(
             f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
             f" after {result.mission_time:.0f} s"
         )
-        _write_output(
+        write_output(
             "--plot",
             plot,
             lambda: save_world_picture(
@@ -242,7 +242,7 @@ def run(
     if replay is not None and recorded is not None:
         from hillclimb.replay import write_trace_replay
 
-        _write_output(
+        write_output(
             "--replay",
             replay,
             lambda: write_trace_replay(recorded, replay, world=the_world, chart=chart, params=params),
@@ -316,10 +316,10 @@ def show(
     from sim.world.builtin import load_world
     from sim.world.picture import save_world_picture
 
-    _check_output_suffix(output, (".png", ".svg", ".pdf"), "--output")
+    check_output_suffix(output, (".png", ".svg", ".pdf"), "--output")
     the_world = load_world(world)
-    _output_folder(output, "--output")
-    _write_output("--output", output, lambda: save_world_picture(the_world, output, title=the_world.name))
+    output_folder(output, "--output")
+    write_output("--output", output, lambda: save_world_picture(the_world, output, title=the_world.name))
     typer.echo(f"wrote {output}")
 
 
@@ -334,7 +334,7 @@ def import_cybersim(
     the_world, warnings = do_import(xml)
     for warning in warnings:
         typer.echo(f"warning: {warning}", err=True)
-    _output_folder(output, "--output")
+    output_folder(output, "--output")
     save_world(the_world, output)
     ramps = the_world.ramps()
     typer.echo(
@@ -416,7 +416,7 @@ def worlds_generate(
     if picture is not None:
         from sim.world.picture import save_world_picture
 
-        _check_output_suffix(picture, (".png", ".svg", ".pdf"), "--picture")
+        check_output_suffix(picture, (".png", ".svg", ".pdf"), "--picture")
         save_world_picture(the_world, picture, title=the_world.name)
         typer.echo(f"wrote {picture}")
 

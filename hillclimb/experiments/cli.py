@@ -1,4 +1,4 @@
-"""``hillclimb sweep``, ``hillclimb results export`` and ``hillclimb report`` (issue 6)."""
+"""``hillclimb sweep``, ``tune``, ``results export / list / rerun`` and ``report`` (issue 6)."""
 
 from __future__ import annotations
 
@@ -128,6 +128,92 @@ def register(app: typer.Typer) -> None:
 
         n = export_runs(db, output)
         typer.echo(f"{n} runs -> {output}")
+
+    @results.command("list")
+    def list_command(
+        db: DbArg,
+        outcome: Annotated[str | None, typer.Option(help="Only this outcome (fell, timeout, ...).")] = None,
+        spec: Annotated[str | None, typer.Option(help="Only runs of this spec name.")] = None,
+        world: Annotated[str | None, typer.Option(help="Only worlds whose label contains this.")] = None,
+        limit: Annotated[int, typer.Option("--limit", min=1, help="At most this many rows.")] = 50,
+    ) -> None:
+        """List stored runs with their ids (for `results rerun`)."""
+        from hillclimb.experiments.rerun import LIST_COLUMNS, list_runs
+
+        rows = list_runs(db, outcome=outcome, spec=spec, world=world, limit=limit)
+        if not rows:
+            typer.echo("no runs match")
+            return
+        typer.echo("\t".join(LIST_COLUMNS))
+        for row in rows:
+            typer.echo("\t".join("—" if row[c] is None else f"{row[c]:.2f}" if isinstance(row[c], float)
+                                 else str(row[c]) for c in LIST_COLUMNS))
+
+    @results.command("rerun")
+    def rerun_command(
+        db: DbArg,
+        run_id: Annotated[int, typer.Argument(metavar="RUN_ID", help="Row id (`hillclimb results list`).")],
+        trace: Annotated[Path | None, typer.Option(help="Write the trace (.npz).")] = None,
+        plot: Annotated[Path | None, typer.Option(help="Draw the trajectory (.png/.svg/.pdf).")] = None,
+        replay: Annotated[Path | None, typer.Option(help="Write the replay page (.html).")] = None,
+        timeline: Annotated[bool, typer.Option("--timeline", help="Print every state change.")] = False,
+        start: Annotated[float, typer.Option("--from", help="Timeline from this time, s.")] = 0.0,
+        end: Annotated[float | None, typer.Option("--to", help="Timeline up to this time, s.")] = None,
+        every: Annotated[float | None, typer.Option("--every", min=0.015,
+                                                    help="Also a timeline line every this many s.")] = None,
+    ) -> None:
+        """Run one stored run again exactly as its sweep ran it (the stored spec, setting, world, seed), with
+        its trace: to read a result tick by tick before explaining it."""
+        import math
+
+        from hillclimb.experiments.rerun import rerun
+        from sim.cli import check_output_suffix, output_folder, write_output
+
+        outputs = ((trace, (".npz",), "--trace"), (plot, (".png", ".svg", ".pdf"), "--plot"),
+                   (replay, (".html", ".htm"), "--replay"))
+        for path, suffixes, option in outputs:
+            if path is not None:
+                check_output_suffix(path, suffixes, option)
+                output_folder(path, option)
+        again = rerun(db, run_id)
+        row, result = again.row, again.result
+        stored = f"{row['outcome']} at {row['mission_time']:.2f} s" if row["mission_time"] is not None \
+            else row["outcome"]
+        typer.echo(f"run {run_id}: {row['spec_name']} [{row['setting_key'] or 'defaults'}] {row['world']} "
+                   f"seed {row['seed']} — stored {stored} (hillclimb {row['hillclimb_version']})")
+        search = "—" if result.search_time is None else f"{result.search_time:.2f} s"
+        typer.echo(f"re-run: {result.outcome} at {result.mission_time:.2f} s, search {search}")
+        if not again.same:
+            typer.echo("warning: the re-run differs from the stored row: the code or the simulator changed "
+                       "since it was stored (its version is above)", err=True)
+        recorded = result.trace
+        if timeline:
+            from hillclimb.experiments.rerun import timeline as lines
+
+            for line in lines(recorded, start=start, end=math.inf if end is None else end, every=every):
+                typer.echo(line)
+        if trace is not None:
+            write_output("--trace", trace, lambda: recorded.save(trace))
+            typer.echo(f"trace: {trace}")
+        if plot is not None:
+            from runtime.trace_phases import trace_events, trace_phases
+            from sim.world.picture import save_world_picture
+
+            title = (f"run {run_id}: {row['world']} seed {row['seed']}, {result.outcome} after "
+                     f"{result.mission_time:.0f} s")
+            write_output("--plot", plot, lambda: save_world_picture(
+                again.world(), plot, trajectory=recorded.xy(), title=title, phases=trace_phases(recorded),
+                events=trace_events(recorded)))
+            typer.echo(f"picture: {plot}")
+        if replay is not None:
+            from hillclimb.replay import write_trace_replay
+
+            params = dict(again.task.setting.as_dict())
+            chart = None if again.task.chart is None else Path(again.task.chart)
+            write_output("--replay", replay, lambda: write_trace_replay(
+                recorded, replay, world=again.world(), chart=chart,
+                params={k: str(v) for k, v in params.items() if "." not in k}))
+            typer.echo(f"replay: {replay}")
 
     @app.command()
     def report(

@@ -128,7 +128,11 @@ class ResultStore:
             query += " WHERE spec_hash = ?"
             args = (spec_hash,)
         query += " ORDER BY spec_hash, setting_key, world, seed"
-        cur = self._db.execute(query, args)
+        return self.query(query, args)
+
+    def query(self, sql: str, args: tuple[Any, ...] = ()) -> list[dict[str, Any]]:
+        """Rows of a read query as dicts (column name → value)."""
+        cur = self._db.execute(sql, args)
         names = [d[0] for d in cur.description]
         return [dict(zip(names, r, strict=True)) for r in cur]
 
