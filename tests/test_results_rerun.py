@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from hillclimb.cli import main
-from hillclimb.experiments.rerun import list_runs, rerun, timeline
+from hillclimb.experiments.rerun import list_runs, rerun, timeline, world_of_label
+from hillclimb.experiments.spec import load_spec
 from sim.trace import Trace
 
 CHART = Path(__file__).resolve().parents[1] / "statecharts" / "charts" / "improved.yaml"
@@ -51,6 +52,26 @@ def test_every_stored_row_reruns_to_its_outcome_time_and_ticks(swept: Path) -> N
         trace = again.result.trace
         assert trace is not None and ticks[row["id"]] <= len(trace) <= ticks[row["id"]] + 1
         assert abs(float(trace.time[-1]) - float(row["mission_time"])) <= 0.015 + 1e-9
+
+
+def test_a_row_reruns_when_a_later_sweep_stored_a_narrower_spec(swept: Path, tmp_path: Path) -> None:
+    # the same run conditions (hash) with fewer worlds: the stored spec text is now the narrow one's
+    narrow = tmp_path / "narrow.yaml"
+    narrow.write_text(SPEC.format(chart=CHART, cap=150.0).replace(
+        "worlds: [nhc1, {generate: {seeds: [7001, 7003], family: mixed}}]", "worlds: [nhc1]"))
+    assert main(["sweep", str(narrow), "-o", str(swept), "--workers", "1", "-q", "--faults", "thesis",
+                 "--sim", "fall_depth=0.03"]) == 0
+    with sqlite3.connect(swept) as con:
+        assert con.execute("SELECT COUNT(DISTINCT spec_hash) FROM runs").fetchone()[0] == 1
+        assert "7001" not in con.execute("SELECT spec_json FROM specs").fetchone()[0]
+    generated = list_runs(swept, world="7001")
+    assert generated and all(rerun(swept, int(r["id"])).same for r in generated)
+
+
+@pytest.mark.parametrize("spec", ["holdout31-improved", "thesis-4.3", "decoys-improved", "cybersim-improved"])
+def test_every_world_label_names_its_world(spec: str) -> None:
+    for world in load_spec(spec).worlds:
+        assert world_of_label(world.label) == world
 
 
 def test_list_filters_by_outcome_spec_and_world(swept: Path) -> None:

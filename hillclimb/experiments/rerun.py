@@ -10,16 +10,19 @@ made with, and :attr:`Rerun.same` says whether they agree).
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from hillclimb.errors import ExperimentError
-from hillclimb.experiments.spec import ExperimentSpec, spec_from_json
+from hillclimb.experiments.spec import ExperimentSpec, WorldRef, make_setting, spec_from_json
 from hillclimb.experiments.store import ResultStore
 from hillclimb.experiments.tasks import MissionTask, load_task_world, run_missions_of
 
+#: label prefix of a generated world (``generated:SEED{params}``)
+GENERATED = "generated:"
 #: the cliff sensors, left to right
 CLIFFS = ("cliffLeft", "cliffFrontLeft", "cliffFrontRight", "cliffRight")
 #: columns ``results list`` prints
@@ -87,14 +90,26 @@ def stored_run(db: str | Path, run_id: int) -> tuple[dict[str, Any], ExperimentS
     return row, spec_from_json(specs[0]["spec_json"])
 
 
+def world_of_label(label: str) -> WorldRef:
+    """The world a stored row's label names (``generated:SEED{params}``, a built-in name or a resolved
+    file path, as :func:`~hillclimb.experiments.spec.load_spec` labels them)."""
+    if label.startswith(GENERATED):
+        seed, brace, params = label[len(GENERATED):].partition("{")
+        items = sorted(json.loads(brace + params).items()) if brace else []
+        return WorldRef(label, "generated", int(seed), tuple((k, tuple(v) if isinstance(v, list) else v)
+                                                              for k, v in items))
+    return WorldRef(label, label)
+
+
 def rerun(db: str | Path, run_id: int) -> Rerun:
-    """Run stored row ``run_id`` again, recording its trace."""
+    """Run stored row ``run_id`` again, recording its trace. Its setting and world come from the row (the
+    stored spec's text may list fewer: it is the latest sweep's, e.g. one with fewer worlds)."""
     row, spec = stored_run(db, run_id)
-    setting = next((s for s in spec.settings if s.key == row["setting_key"]), None)
-    world = next((w for w in spec.worlds if w.label == row["world"]), None)
-    if setting is None or world is None:
-        missing = f"setting {row['setting_key']!r}" if setting is None else f"world {row['world']!r}"
-        raise ExperimentError(f"run {run_id}: its spec {spec.name} has no {missing}", file=db, field="RUN_ID")
+    setting = make_setting(json.loads(row["setting_json"]))
+    if setting.key != row["setting_key"]:
+        raise ExperimentError(f"run {run_id}: its setting {row['setting_json']} does not give its key "
+                              f"{row['setting_key']!r}", file=db, field="RUN_ID")
+    world = next((w for w in spec.worlds if w.label == row["world"]), None) or world_of_label(row["world"])
     task = MissionTask.of(spec, setting, world, (int(row["seed"]),))
     (result,) = run_missions_of(task, record=True)
     return Rerun(row, spec, task, result)
