@@ -16,17 +16,17 @@ how much wider than the robot the narrowest way up between the boxes on the ramp
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sqlite3
 import statistics
 from collections import Counter
 from functools import cache
+from typing import cast
 
 from hillclimb.errors import WorldError
+from hillclimb.experiments.spec import world_from_label
 from hillclimb.experiments.statistics import median_interval, wilson_interval
-from sim.world.builtin import load_world
-from sim.world.generate import generate_world
+from hillclimb.experiments.tasks import load_task_world
 from sim.world.limits import physical_limit, ramp_clearance
 from sim.world.model import World
 
@@ -36,11 +36,8 @@ BANDS = ((0.0, 0.03), (0.03, 0.07), (0.07, 0.2), (0.2, 1.0))
 
 @cache
 def world_of(label: str) -> World:
-    """The world of a row label: a built-in name or ``generated:SEED{params}``."""
-    if label.startswith("generated:"):
-        seed_text, _, params = label[len("generated:"):].partition("{")
-        return generate_world(seed=int(seed_text), **(json.loads("{" + params) if params else {}))
-    return load_world(label)
+    """The world of a row label: a built-in name, a world file or ``generated:SEED{params}``."""
+    return cast(World, load_task_world(world_from_label(label)))
 
 
 @cache

@@ -47,7 +47,7 @@ BUILTIN_WORLDS = (", ".join(sorted(p.stem for p in _WORLDS_DIR.glob("*.yaml")))
                   + "; ramps-and-hills, imported from the CyberSim folder when first used")
 
 
-def check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
+def _check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> None:
     if path.suffix.lower() not in allowed:
         raise SimulationError(f"cannot write {path.name}: expected one of {', '.join(allowed)}", field=option)
 
@@ -56,7 +56,7 @@ def check_output_suffix(path: Path, allowed: tuple[str, ...], option: str) -> No
 MAX_MISSION_TIME = 1e6
 
 
-def output_folder(path: Path, option: str) -> None:
+def _output_folder(path: Path, option: str) -> None:
     """Create the folder of an output file before the mission runs, so an uncreatable or read-only
     folder is one clear error at once instead of a traceback after the simulation (issue 12 item 6)."""
     folder = path.parent
@@ -68,11 +68,41 @@ def output_folder(path: Path, option: str) -> None:
         raise SimulationError(f"cannot write into folder {folder}", field=option)
 
 
-def write_output(option: str, path: Path, write: Callable[[], object]) -> None:
+def _write_output(option: str, path: Path, write: Callable[[], object]) -> None:
     try:
         write()
     except OSError as exc:
         raise SimulationError(f"cannot write {path}: {exc.strerror or exc}", field=option) from None
+
+
+def check_mission_files(*, trace: Path | None, plot: Path | None, replay: Path | None) -> None:
+    """The ``--trace`` / ``--plot`` / ``--replay`` files of a mission: right suffix, writable folder (checked
+    before the mission runs)."""
+    for path, suffixes, option in ((trace, (".npz",), "--trace"), (plot, (".png", ".svg", ".pdf"), "--plot"),
+                                   (replay, (".html", ".htm"), "--replay")):
+        if path is not None:
+            _check_output_suffix(path, suffixes, option)
+            _output_folder(path, option)
+
+
+def write_mission_files(recorded: Any, the_world: Any, *, title: str, trace: Path | None, plot: Path | None,
+                        replay: Path | None, chart: Path | None, params: Any) -> None:
+    """Write a recorded mission's trace, trajectory picture (phases and events drawn) and replay page,
+    those of them asked for."""
+    if trace is not None:
+        _write_output("--trace", trace, lambda: recorded.save(trace))
+    if plot is not None:
+        from runtime.trace_phases import trace_events, trace_phases
+        from sim.world.picture import save_world_picture
+
+        _write_output("--plot", plot, lambda: save_world_picture(
+            the_world, plot, trajectory=recorded.xy(), title=title, phases=trace_phases(recorded),
+            events=trace_events(recorded)))
+    if replay is not None:
+        from hillclimb.replay import write_trace_replay
+
+        _write_output("--replay", replay, lambda: write_trace_replay(
+            recorded, replay, world=the_world, chart=chart, params=params))
 
 
 class _Interrupt:
@@ -180,15 +210,7 @@ def run(
             f"must be a finite number of seconds up to {MAX_MISSION_TIME:g}, got {max_time!r}",
             field="--max-time",
         )
-    if plot is not None:
-        check_output_suffix(plot, (".png", ".svg", ".pdf"), "--plot")
-        output_folder(plot, "--plot")
-    if trace is not None:
-        check_output_suffix(trace, (".npz",), "--trace")
-        output_folder(trace, "--trace")
-    if replay is not None:
-        check_output_suffix(replay, (".html", ".htm"), "--replay")
-        output_folder(replay, "--replay")
+    check_mission_files(trace=trace, plot=plot, replay=replay)
     the_world = load_world(world)
     ctl = create_controller(controller.value, n=1, chart=chart, params=params, contracts=contracts, seed=seed)
     config, profile = apply_settings(parse_assignments(sim or []), SimConfig(odometry=odometry.value),
@@ -216,37 +238,13 @@ def run(
             stop=interrupt,
         )
     result = results[0]
-    recorded = result.trace
-    if trace is not None and recorded is not None:
-        write_output("--trace", trace, lambda: recorded.save(trace))
-    if plot is not None and recorded is not None:
-        from runtime.trace_phases import trace_events, trace_phases
-        from sim.world.picture import save_world_picture
-
+    if result.trace is not None:
         title = (
             f"{the_world.name} · {controller.value} · seed {seed}: {result.outcome}"
             f" after {result.mission_time:.0f} s"
         )
-        write_output(
-            "--plot",
-            plot,
-            lambda: save_world_picture(
-                the_world,
-                plot,
-                trajectory=recorded.xy(),
-                title=title,
-                phases=trace_phases(recorded),
-                events=trace_events(recorded),
-            ),
-        )
-    if replay is not None and recorded is not None:
-        from hillclimb.replay import write_trace_replay
-
-        write_output(
-            "--replay",
-            replay,
-            lambda: write_trace_replay(recorded, replay, world=the_world, chart=chart, params=params),
-        )
+        write_mission_files(result.trace, the_world, title=title, trace=trace, plot=plot, replay=replay,
+                            chart=chart, params=params)
     if interrupt.received:
         typer.echo(
             f"interrupted at {result.mission_time:.1f} s simulated"
@@ -316,10 +314,10 @@ def show(
     from sim.world.builtin import load_world
     from sim.world.picture import save_world_picture
 
-    check_output_suffix(output, (".png", ".svg", ".pdf"), "--output")
+    _check_output_suffix(output, (".png", ".svg", ".pdf"), "--output")
     the_world = load_world(world)
-    output_folder(output, "--output")
-    write_output("--output", output, lambda: save_world_picture(the_world, output, title=the_world.name))
+    _output_folder(output, "--output")
+    _write_output("--output", output, lambda: save_world_picture(the_world, output, title=the_world.name))
     typer.echo(f"wrote {output}")
 
 
@@ -334,7 +332,7 @@ def import_cybersim(
     the_world, warnings = do_import(xml)
     for warning in warnings:
         typer.echo(f"warning: {warning}", err=True)
-    output_folder(output, "--output")
+    _output_folder(output, "--output")
     save_world(the_world, output)
     ramps = the_world.ramps()
     typer.echo(
@@ -416,7 +414,7 @@ def worlds_generate(
     if picture is not None:
         from sim.world.picture import save_world_picture
 
-        check_output_suffix(picture, (".png", ".svg", ".pdf"), "--picture")
+        _check_output_suffix(picture, (".png", ".svg", ".pdf"), "--picture")
         save_world_picture(the_world, picture, title=the_world.name)
         typer.echo(f"wrote {picture}")
 

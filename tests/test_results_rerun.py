@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from hillclimb.cli import main
-from hillclimb.experiments.rerun import list_runs, rerun, timeline, world_of_label
-from hillclimb.experiments.spec import load_spec
+from hillclimb.experiments.rerun import list_runs, rerun, timeline
+from hillclimb.experiments.spec import load_spec, world_from_label
 from sim.trace import Trace
 
 CHART = Path(__file__).resolve().parents[1] / "statecharts" / "charts" / "improved.yaml"
@@ -71,7 +71,7 @@ def test_a_row_reruns_when_a_later_sweep_stored_a_narrower_spec(swept: Path, tmp
 @pytest.mark.parametrize("spec", ["holdout31-improved", "thesis-4.3", "decoys-improved", "cybersim-improved"])
 def test_every_world_label_names_its_world(spec: str) -> None:
     for world in load_spec(spec).worlds:
-        assert world_of_label(world.label) == world
+        assert world_from_label(world.label) == world
 
 
 def test_list_filters_by_outcome_spec_and_world(swept: Path) -> None:

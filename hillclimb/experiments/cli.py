@@ -156,7 +156,7 @@ def register(app: typer.Typer) -> None:
         trace: Annotated[Path | None, typer.Option(help="Write the trace (.npz).")] = None,
         plot: Annotated[Path | None, typer.Option(help="Draw the trajectory (.png/.svg/.pdf).")] = None,
         replay: Annotated[Path | None, typer.Option(help="Write the replay page (.html).")] = None,
-        timeline: Annotated[bool, typer.Option("--timeline", help="Print every state change.")] = False,
+        show_timeline: Annotated[bool, typer.Option("--timeline", help="Print every state change.")] = False,
         start: Annotated[float, typer.Option("--from", help="Timeline from this time, s.")] = 0.0,
         end: Annotated[float | None, typer.Option("--to", help="Timeline up to this time, s.")] = None,
         every: Annotated[float | None, typer.Option("--every", min=0.015,
@@ -164,17 +164,11 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Run one stored run again exactly as its sweep ran it (the stored spec, setting, world, seed), with
         its trace: to read a result tick by tick before explaining it."""
-        import math
+        from hillclimb.experiments.rerun import rerun, timeline
+        from hillclimb.experiments.tasks import controller_params
+        from sim.cli import check_mission_files, write_mission_files
 
-        from hillclimb.experiments.rerun import rerun
-        from sim.cli import check_output_suffix, output_folder, write_output
-
-        outputs = ((trace, (".npz",), "--trace"), (plot, (".png", ".svg", ".pdf"), "--plot"),
-                   (replay, (".html", ".htm"), "--replay"))
-        for path, suffixes, option in outputs:
-            if path is not None:
-                check_output_suffix(path, suffixes, option)
-                output_folder(path, option)
+        check_mission_files(trace=trace, plot=plot, replay=replay)
         again = rerun(db, run_id)
         row, result = again.row, again.result
         stored = f"{row['outcome']} at {row['mission_time']:.2f} s" if row["mission_time"] is not None \
@@ -186,34 +180,17 @@ def register(app: typer.Typer) -> None:
         if not again.same:
             typer.echo("warning: the re-run differs from the stored row: the code or the simulator changed "
                        "since it was stored (its version is above)", err=True)
-        recorded = result.trace
-        if timeline:
-            from hillclimb.experiments.rerun import timeline as lines
-
-            for line in lines(recorded, start=start, end=math.inf if end is None else end, every=every):
+        if show_timeline:
+            for line in timeline(result.trace, start=start, end=end, every=every):
                 typer.echo(line)
-        if trace is not None:
-            write_output("--trace", trace, lambda: recorded.save(trace))
-            typer.echo(f"trace: {trace}")
-        if plot is not None:
-            from runtime.trace_phases import trace_events, trace_phases
-            from sim.world.picture import save_world_picture
-
-            title = (f"run {run_id}: {row['world']} seed {row['seed']}, {result.outcome} after "
-                     f"{result.mission_time:.0f} s")
-            write_output("--plot", plot, lambda: save_world_picture(
-                again.world(), plot, trajectory=recorded.xy(), title=title, phases=trace_phases(recorded),
-                events=trace_events(recorded)))
-            typer.echo(f"picture: {plot}")
-        if replay is not None:
-            from hillclimb.replay import write_trace_replay
-
-            params = dict(again.task.setting.as_dict())
-            chart = None if again.task.chart is None else Path(again.task.chart)
-            write_output("--replay", replay, lambda: write_trace_replay(
-                recorded, replay, world=again.world(), chart=chart,
-                params={k: str(v) for k, v in params.items() if "." not in k}))
-            typer.echo(f"replay: {replay}")
+        title = (f"run {run_id}: {row['world']} seed {row['seed']}, {result.outcome} after "
+                 f"{result.mission_time:.0f} s")
+        write_mission_files(result.trace, again.world(), title=title, trace=trace, plot=plot, replay=replay,
+                            chart=None if again.task.chart is None else Path(again.task.chart),
+                            params=controller_params(again.task.setting))
+        for path, what in ((trace, "trace"), (plot, "picture"), (replay, "replay")):
+            if path is not None:
+                typer.echo(f"{what}: {path}")
 
     @app.command()
     def report(

@@ -17,12 +17,10 @@ from pathlib import Path
 from typing import Any
 
 from hillclimb.errors import ExperimentError
-from hillclimb.experiments.spec import ExperimentSpec, WorldRef, make_setting, spec_from_json
+from hillclimb.experiments.spec import ExperimentSpec, make_setting, spec_from_json, world_from_label
 from hillclimb.experiments.store import ResultStore
 from hillclimb.experiments.tasks import MissionTask, load_task_world, run_missions_of
 
-#: label prefix of a generated world (``generated:SEED{params}``)
-GENERATED = "generated:"
 #: the cliff sensors, left to right
 CLIFFS = ("cliffLeft", "cliffFrontLeft", "cliffFrontRight", "cliffRight")
 #: columns ``results list`` prints
@@ -40,7 +38,7 @@ class Rerun:
 
     @property
     def same(self) -> bool:
-        """The re-run ended as stored: same outcome, same mission time (to the printed precision)."""
+        """The re-run ended as stored: same outcome, same mission time (within a microsecond)."""
         stored = self.row["mission_time"]
         return self.result.outcome == self.row["outcome"] and stored is not None and math.isclose(
             float(self.result.mission_time), float(stored), rel_tol=0.0, abs_tol=1e-6)
@@ -90,17 +88,6 @@ def stored_run(db: str | Path, run_id: int) -> tuple[dict[str, Any], ExperimentS
     return row, spec_from_json(specs[0]["spec_json"])
 
 
-def world_of_label(label: str) -> WorldRef:
-    """The world a stored row's label names (``generated:SEED{params}``, a built-in name or a resolved
-    file path, as :func:`~hillclimb.experiments.spec.load_spec` labels them)."""
-    if label.startswith(GENERATED):
-        seed, brace, params = label[len(GENERATED):].partition("{")
-        items = sorted(json.loads(brace + params).items()) if brace else []
-        return WorldRef(label, "generated", int(seed), tuple((k, tuple(v) if isinstance(v, list) else v)
-                                                              for k, v in items))
-    return WorldRef(label, label)
-
-
 def rerun(db: str | Path, run_id: int) -> Rerun:
     """Run stored row ``run_id`` again, recording its trace. Its setting and world come from the row (the
     stored spec's text may list fewer: it is the latest sweep's, e.g. one with fewer worlds)."""
@@ -109,13 +96,13 @@ def rerun(db: str | Path, run_id: int) -> Rerun:
     if setting.key != row["setting_key"]:
         raise ExperimentError(f"run {run_id}: its setting {row['setting_json']} does not give its key "
                               f"{row['setting_key']!r}", file=db, field="RUN_ID")
-    world = next((w for w in spec.worlds if w.label == row["world"]), None) or world_of_label(row["world"])
+    world = next((w for w in spec.worlds if w.label == row["world"]), None) or world_from_label(row["world"])
     task = MissionTask.of(spec, setting, world, (int(row["seed"]),))
     (result,) = run_missions_of(task, record=True)
     return Rerun(row, spec, task, result)
 
 
-def timeline(trace: Any, *, start: float = 0.0, end: float = math.inf,
+def timeline(trace: Any, *, start: float = 0.0, end: float | None = None,
              every: float | None = None) -> list[str]:
     """One line per state change of ``trace`` between ``start`` and ``end`` s (and every ``every`` s):
     time, active state, pose (x, y, z m, heading °, surface: 0 floor, k ramp k), wheel commands, the
@@ -123,7 +110,7 @@ def timeline(trace: Any, *, start: float = 0.0, end: float = math.inf,
     inputs, pose, labels = trace.inputs, trace.pose, list(trace.state_labels)
     lines = [f"{'t s':>8}  {'state':<24} {'x':>6} {'y':>6} {'z':>6} {'head°':>6} sf {'L':>4} {'R':>4} "
              f"{'accX':>6} {'accY':>6} bump cliff drop wall"]
-    previous, next_at = -1, start
+    previous, next_at, end = -1, start, math.inf if end is None else end
     for i in range(len(trace.time)):
         t = float(trace.time[i])
         if t < start or t > end:

@@ -231,6 +231,25 @@ def _frozen_params(items: Any) -> tuple[tuple[str, Any], ...]:
     return tuple((str(k), tuple(v) if isinstance(v, list) else v) for k, v in items)
 
 
+#: label prefix of a generated world: ``generated:SEED{generator arguments as JSON}``
+GENERATED = "generated:"
+
+
+def generated_label(seed: int, params: tuple[tuple[str, Any], ...]) -> str:
+    """The label of generated world ``seed`` (results rows name their world by it)."""
+    return f"{GENERATED}{seed}{json.dumps(dict(params), sort_keys=True) if params else ''}"
+
+
+def world_from_label(label: str) -> WorldRef:
+    """The world a label names: the inverse of the labels :func:`load_spec` gives (generated, a built-in
+    name, or a resolved file path)."""
+    if not label.startswith(GENERATED):
+        return WorldRef(label, label)
+    seed, brace, rest = label[len(GENERATED):].partition("{")
+    params = _frozen_params(sorted(json.loads(brace + rest).items())) if brace else ()
+    return WorldRef(label, "generated", int(seed), params)
+
+
 def builtin_specs() -> list[str]:
     return sorted(p.stem for p in SPECS_DIR.glob("*.yaml"))
 
@@ -341,8 +360,7 @@ def _build(data: dict[str, Any], marks: Any, path: Path) -> ExperimentSpec:
                     field=f"worlds.{i}.generate.seeds",
                 )
             params = _frozen_params(sorted(gen.items()))
-            suffix = json.dumps(dict(params), sort_keys=True) if params else ""
-            worlds.extend(WorldRef(f"generated:{s}{suffix}", "generated", s, params) for s in range(lo, hi))
+            worlds.extend(WorldRef(generated_label(s, params), "generated", s, params) for s in range(lo, hi))
     seeds = data.get("seeds", 10)
     start, count = (0, seeds) if isinstance(seeds, int) else (seeds.get("start", 0), seeds["count"])
     chart = data["controller"].get("chart")
